@@ -1,0 +1,333 @@
+//! PidController: the behaviour of Modelica.Blocks.Continuous.LimPID (MSL 4.x).
+//!
+//! P, PI, PD or PID in the standard (ISA) form with the gain outside, setpoint weights for the
+//! proportional and derivative paths, a first-order filtered derivative, back-calculation
+//! anti-windup with tracking time constant `Ni*Ti`, output limits and optional feed-forward:
+//!
+//! ```text
+//! v_P = wp*u_s - u_m                      v_D = (Td/T_f)*((wd*u_s - u_m) - x_d),  T_f = max(Td/Nd, 1e-14)
+//! v   = k*(v_P + x_i + v_D) + kFF*u_ff    y   = min(max(v, yMin), yMax)
+//! dx_i/dt = ((u_s - u_m) + (y - v)/(k*Ni))/Ti
+//! dx_d/dt = ((wd*u_s - u_m) - x_d)/T_f
+//! ```
+//! Signal causality: inputs setpoint `u_s`, measurement `u_m`, feed-forward `u_ff`; output `y`
+//! (direct feedthrough from all three). The integrator state `x_i` and the unlimited output
+//! `y_unlimited` are exposed for diagnosis.
+
+use exosim::model::{Jacobian, Model, ModelInfo};
+use exosim::ModelInterface;
+use serde::{Deserialize, Serialize};
+
+/// `controllerType` values (Modelica.Blocks.Types.SimpleController).
+pub mod controller_type {
+    /// Proportional only.
+    pub const P: i32 = 1;
+    /// Proportional + integral.
+    pub const PI: i32 = 2;
+    /// Proportional + derivative.
+    pub const PD: i32 = 3;
+    /// Proportional + integral + derivative.
+    pub const PID: i32 = 4;
+}
+
+/// `initType` values (Modelica.Blocks.Types.Init, without NoInit's solver freedom).
+pub mod init_type {
+    /// Start from `xi_start`, `xd_start` (the guesses are used as they are).
+    pub const NO_INIT: i32 = 1;
+    /// Integrator and derivative filter at steady state for the initial inputs.
+    pub const STEADY_STATE: i32 = 2;
+    /// `x_i = xi_start`, `x_d = xd_start`.
+    pub const INITIAL_STATE: i32 = 3;
+    /// Controller output before the limiter (without feed-forward) equals `y_start`; derivative
+    /// filter at steady state.
+    pub const INITIAL_OUTPUT: i32 = 4;
+}
+
+/// The PID controller model. Field docs give units; the `#[var]` declarations are the interface.
+#[derive(ModelInterface, Clone, Debug, Serialize, Deserialize)]
+pub struct PidController {
+    /// Controller structure: 1 = P, 2 = PI, 3 = PD, 4 = PID.
+    #[var(name = "controllerType", causality = "parameter", start = 4, min = 1, max = 4,
+          description = "Type of controller: 1 = P, 2 = PI, 3 = PD, 4 = PID")]
+    pub controller_type: i32,
+    /// Gain [1].
+    #[var(name = "k", causality = "parameter", unit = "1", start = 1.0,
+          description = "Gain of controller, must be non-zero")]
+    pub k: f64,
+    /// Integrator time constant [s].
+    #[var(name = "Ti", causality = "parameter", unit = "s", start = 0.5, min = 1e-12,
+          description = "Time constant of the integrator")]
+    pub ti: f64,
+    /// Derivative time constant [s].
+    #[var(name = "Td", causality = "parameter", unit = "s", start = 0.1, min = 0.0,
+          description = "Time constant of the derivative block")]
+    pub td: f64,
+    /// Upper output limit.
+    #[var(name = "yMax", causality = "parameter", unit = "1", start = 1.0,
+          description = "Upper limit of output")]
+    pub y_max: f64,
+    /// Lower output limit; `-yMax` unless set.
+    #[var(name = "yMin", causality = "parameter", unit = "1", start = -1.0,
+          description = "Lower limit of output; -yMax when not set")]
+    pub y_min: f64,
+    /// Setpoint weight of the proportional path.
+    #[var(name = "wp", causality = "parameter", unit = "1", start = 1.0, min = 0.0,
+          description = "Set-point weight for the proportional block (0..1)")]
+    pub wp: f64,
+    /// Setpoint weight of the derivative path.
+    #[var(name = "wd", causality = "parameter", unit = "1", start = 0.0, min = 0.0,
+          description = "Set-point weight for the derivative block (0..1)")]
+    pub wd: f64,
+    /// Anti-windup factor: tracking time constant is `Ni*Ti`.
+    #[var(name = "Ni", causality = "parameter", unit = "1", start = 0.9, min = 1e-12,
+          description = "Ni*Ti is the time constant of the anti-windup compensation")]
+    pub ni: f64,
+    /// Derivative filter factor: filter time constant is `Td/Nd`.
+    #[var(name = "Nd", causality = "parameter", unit = "1", start = 10.0, min = 1e-12,
+          description = "The higher Nd, the more ideal the derivative block")]
+    pub nd: f64,
+    /// Whether `u_ff` is added.
+    #[var(name = "withFeedForward", causality = "parameter", start = false,
+          description = "Use the feed-forward input u_ff")]
+    pub with_feed_forward: bool,
+    /// Feed-forward gain.
+    #[var(name = "kFF", causality = "parameter", unit = "1", start = 1.0,
+          description = "Gain of the feed-forward input")]
+    pub k_ff: f64,
+    /// Initialization: 1 = NoInit, 2 = SteadyState, 3 = InitialState, 4 = InitialOutput.
+    #[var(name = "initType", causality = "parameter", start = 3, min = 1, max = 4,
+          description = "Initialization: 1 = NoInit, 2 = SteadyState, 3 = InitialState, 4 = InitialOutput")]
+    pub init_type: i32,
+    /// Initial integrator state.
+    #[var(name = "xi_start", causality = "parameter", unit = "1", start = 0.0,
+          description = "Initial or guess value of the integrator state x_i")]
+    pub xi_start: f64,
+    /// Initial derivative filter state.
+    #[var(name = "xd_start", causality = "parameter", unit = "1", start = 0.0,
+          description = "Initial or guess value of the derivative filter state x_d")]
+    pub xd_start: f64,
+    /// Initial output for initType = InitialOutput.
+    #[var(name = "y_start", causality = "parameter", unit = "1", start = 0.0,
+          description = "Initial value of the output (initType = InitialOutput)")]
+    pub y_start: f64,
+    /// Setpoint.
+    #[var(name = "u_s", causality = "input", unit = "1", start = 0.0,
+          description = "Connector of setpoint input signal")]
+    pub u_s: f64,
+    /// Measurement.
+    #[var(name = "u_m", causality = "input", unit = "1", start = 0.0,
+          description = "Connector of measurement input signal")]
+    pub u_m: f64,
+    /// Feed-forward input.
+    #[var(name = "u_ff", causality = "input", unit = "1", start = 0.0,
+          description = "Optional connector of feed-forward input signal")]
+    pub u_ff: f64,
+    /// Controller output (limited).
+    #[var(name = "y", causality = "output", unit = "1", depends = "u_s u_m u_ff x_i x_d",
+          description = "Connector of actuator output signal")]
+    pub y: f64,
+    /// Controller output before the limiter.
+    #[var(name = "y_unlimited", causality = "output", unit = "1", depends = "u_s u_m u_ff x_i x_d",
+          description = "Controller output before the limiter (includes feed-forward)")]
+    pub y_unlimited: f64,
+    /// Integrator state.
+    #[var(name = "x_i", state, initial = "calculated",
+          description = "State of the integrator (output of the I block before the gain k)")]
+    pub x_i: f64,
+    /// Derivative filter state.
+    #[var(name = "x_d", state, initial = "calculated",
+          description = "State of the derivative filter")]
+    pub x_d: f64,
+    /// Whether the user set `yMin` (otherwise it follows `-yMax`).
+    y_min_given: bool,
+}
+
+/// Intermediate values of one evaluation.
+struct Eval {
+    v: f64,
+    y: f64,
+    saturated: bool,
+}
+
+impl PidController {
+    fn with_i(&self) -> bool {
+        matches!(self.controller_type, controller_type::PI | controller_type::PID)
+    }
+
+    fn with_d(&self) -> bool {
+        matches!(self.controller_type, controller_type::PD | controller_type::PID) && self.td > 0.0
+    }
+
+    fn t_filter(&self) -> f64 {
+        (self.td / self.nd).max(1e-14)
+    }
+
+    /// Lower output limit in effect.
+    pub fn y_min_effective(&self) -> f64 {
+        if self.y_min_given {
+            self.y_min
+        } else {
+            -self.y_max
+        }
+    }
+
+    fn ff(&self) -> f64 {
+        if self.with_feed_forward {
+            self.k_ff * self.u_ff
+        } else {
+            0.0
+        }
+    }
+
+    fn v_d(&self) -> f64 {
+        if self.with_d() {
+            (self.td / self.t_filter()) * ((self.wd * self.u_s - self.u_m) - self.x_d)
+        } else {
+            0.0
+        }
+    }
+
+    fn eval(&self) -> Eval {
+        let v_p = self.wp * self.u_s - self.u_m;
+        let x_i = if self.with_i() { self.x_i } else { 0.0 };
+        let v = self.k * (v_p + x_i + self.v_d()) + self.ff();
+        let (lo, hi) = (self.y_min_effective(), self.y_max);
+        let y = v.clamp(lo, hi);
+        Eval {
+            v,
+            y,
+            saturated: v > hi || v < lo,
+        }
+    }
+}
+
+impl Model for PidController {
+    const INFO: ModelInfo = ModelInfo {
+        name: "PidController",
+        description: "PID controller with limited output, anti-windup compensation, setpoint \
+                      weighting and optional feed-forward: the behaviour of \
+                      Modelica.Blocks.Continuous.LimPID.",
+        equations: &[
+            "v_P = wp*u_s - u_m",
+            "v_D = (Td/T_f)*((wd*u_s - u_m) - x_d),   T_f = max(Td/Nd, 1e-14)",
+            "y_unlimited = v = k*(v_P + x_i + v_D) + kFF*u_ff",
+            "y = min(max(v, yMin), yMax)",
+            "der(x_i) = ((u_s - u_m) + (y - v)/(k*Ni))/Ti     (PI, PID; else x_i = 0)",
+            "der(x_d) = ((wd*u_s - u_m) - x_d)/T_f              (PD, PID with Td > 0)",
+        ],
+        default_experiment: (0.0, 1.0, 1e-3),
+    };
+
+    fn validate(&self) -> Result<(), String> {
+        if self.k == 0.0 {
+            return Err("k = 0 is not allowed: the gain of the controller must be non-zero".into());
+        }
+        let lo = self.y_min_effective();
+        if lo > self.y_max {
+            return Err(format!(
+                "yMin = {lo} is above yMax = {}: the limits need yMin <= yMax",
+                self.y_max
+            ));
+        }
+        if self.init_type == init_type::INITIAL_OUTPUT && !self.with_i() {
+            return Err(format!(
+                "initType = 4 (InitialOutput) needs an integrator, but controllerType = {} has none \
+                 (use 2 = PI or 4 = PID)",
+                self.controller_type
+            ));
+        }
+        Ok(())
+    }
+
+    fn on_set(&mut self, vr: u32) {
+        if vr == Self::VR_Y_MIN {
+            self.y_min_given = true;
+        }
+    }
+
+    fn initialize(&mut self, _time: f64) -> Result<(), String> {
+        let ud = self.wd * self.u_s - self.u_m;
+        match self.init_type {
+            init_type::STEADY_STATE => {
+                self.x_d = if self.with_d() { ud } else { self.xd_start };
+                self.x_i = self.xi_start;
+                if self.with_i() {
+                    // der(x_i) = 0 needs e = 0 (any x_i) or a saturated output with
+                    // v = y_limit + k*Ni*e.
+                    let e = self.u_s - self.u_m;
+                    if e != 0.0 {
+                        let limit = if self.k * e > 0.0 {
+                            self.y_max
+                        } else {
+                            self.y_min_effective()
+                        };
+                        let v = limit + self.k * self.ni * e;
+                        self.x_i = (v - self.ff()) / self.k - (self.wp * self.u_s - self.u_m) - self.v_d();
+                    }
+                }
+            }
+            init_type::INITIAL_OUTPUT => {
+                self.x_d = if self.with_d() { ud } else { self.xd_start };
+                self.x_i = self.y_start / self.k - (self.wp * self.u_s - self.u_m) - self.v_d();
+            }
+            _ => {
+                self.x_i = self.xi_start;
+                self.x_d = self.xd_start;
+            }
+        }
+        if !self.with_i() {
+            self.x_i = 0.0;
+        }
+        Ok(())
+    }
+
+    fn derivatives(&self, _time: f64, dx: &mut [f64]) {
+        let ev = self.eval();
+        dx[0] = if self.with_i() {
+            ((self.u_s - self.u_m) + (ev.y - ev.v) / (self.k * self.ni)) / self.ti
+        } else {
+            0.0
+        };
+        dx[1] = if self.with_d() {
+            ((self.wd * self.u_s - self.u_m) - self.x_d) / self.t_filter()
+        } else {
+            0.0
+        };
+    }
+
+    fn calculate(&mut self, _time: f64) {
+        let ev = self.eval();
+        self.y = ev.y;
+        self.y_unlimited = ev.v;
+    }
+
+    fn jacobian(&self, _time: f64, jac: &mut Jacobian) -> bool {
+        // Rows: der(x_i), der(x_d), y, y_unlimited. Columns: x_i, x_d, u_s, u_m, u_ff.
+        let ev = self.eval();
+        let i = if self.with_i() { 1.0 } else { 0.0 };
+        let d = if self.with_d() { 1.0 } else { 0.0 };
+        let c_d = d * self.td / self.t_filter();
+        let ff = if self.with_feed_forward { self.k_ff } else { 0.0 };
+        let dv = [
+            self.k * i,
+            -self.k * c_d,
+            self.k * (self.wp + c_d * self.wd),
+            -self.k * (1.0 + c_d),
+            ff,
+        ];
+        let s = if ev.saturated { 0.0 } else { 1.0 };
+        let de = [0.0, 0.0, 1.0, -1.0, 0.0];
+        let dxd = [0.0, -1.0, self.wd, -1.0, 0.0];
+        for col in 0..5 {
+            let track = (s - 1.0) * dv[col] / (self.k * self.ni);
+            jac.set(0, col, i * (de[col] + track) / self.ti);
+            jac.set(1, col, d * dxd[col] / self.t_filter());
+            jac.set(2, col, s * dv[col]);
+            jac.set(3, col, dv[col]);
+        }
+        true
+    }
+}
+
+#[cfg(feature = "fmu")]
+exosim::export_fmi2!(PidController);

@@ -1,0 +1,814 @@
+//! The generic FMI 2.0 functions behind [`export_fmi2!`](crate::export_fmi2): pointer and
+//! argument checks, the call-sequence check, and a panic guard around every body, so that a bad
+//! call gets `fmi2Error` with a logged reason and a panic becomes `fmi2Fatal`, never an unwind
+//! into the host.
+
+#![allow(clippy::missing_safety_doc)]
+
+use std::ffi::{c_char, c_int, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr;
+
+use serde::{Deserialize, Serialize};
+
+pub use super::instance::Mode;
+use super::abi::*;
+use super::instance::{mask, Instance, Outcome, Snapshot};
+use super::guid;
+use crate::model::Model;
+
+use fmi2Status::*;
+
+const STATE_MAGIC: u64 = 0x6578_6f73_696d_5354; // "exosimST"
+
+#[repr(C)]
+struct SavedState<M: Model> {
+    magic: u64,
+    snapshot: Snapshot<M>,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(bound = "")]
+struct SerializedState<M: Model> {
+    model: String,
+    guid: String,
+    snapshot: Snapshot<M>,
+}
+
+fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// Runs `body` on the instance behind `c` after the null and call-sequence checks.
+unsafe fn guarded<M: Model>(
+    c: fmi2Component,
+    function: &str,
+    allowed: u32,
+    body: impl FnOnce(&mut Instance<M>) -> Outcome,
+) -> fmi2Status {
+    if c.is_null() {
+        return fmi2Error;
+    }
+    // SAFETY: a non-null component is one this library returned from fmi2Instantiate.
+    let inst = unsafe { &mut *(c as *mut Instance<M>) };
+    if inst.data.mode == Mode::Fatal {
+        inst.log(
+            fmi2Fatal,
+            "logStatusFatal",
+            &format!("{function}: the instance had a fatal error; only fmi2FreeInstance is allowed"),
+        );
+        return fmi2Fatal;
+    }
+    if let Err(e) = inst.check_mode(function, allowed) {
+        inst.log(fmi2Error, "logStatusError", &e);
+        return fmi2Error;
+    }
+    if inst.category_enabled("logCalls") {
+        inst.log(fmi2OK, "logCalls", function);
+    }
+    match catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
+        Ok(Ok(status)) => status,
+        Ok(Err(reason)) => {
+            inst.log(fmi2Error, "logStatusError", &reason);
+            fmi2Error
+        }
+        Err(payload) => {
+            inst.data.mode = Mode::Fatal;
+            inst.log(
+                fmi2Fatal,
+                "logStatusFatal",
+                &format!("{function}: internal error (panic): {}", panic_text(&*payload)),
+            );
+            fmi2Fatal
+        }
+    }
+}
+
+/// A slice from a C array; `n == 0` gives an empty slice whatever the pointer.
+unsafe fn arr<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(format!("{what} is a null pointer but {n} values were announced"));
+    }
+    // SAFETY: the caller promises `n` readable values, as the FMI standard requires.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// A mutable slice from a C array.
+unsafe fn arr_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(format!("{what} is a null pointer but {n} values were announced"));
+    }
+    // SAFETY: as for `arr`, with writable memory.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+fn out_ptr<T>(p: *mut T, what: &str) -> Result<(), String> {
+    if p.is_null() {
+        return Err(format!("{what} is a null pointer"));
+    }
+    Ok(())
+}
+
+/// `fmi2GetTypesPlatform`.
+pub extern "C" fn get_types_platform() -> *const c_char {
+    fmi2TypesPlatform.as_ptr().cast()
+}
+
+/// `fmi2GetVersion`.
+pub extern "C" fn get_version() -> *const c_char {
+    fmi2Version.as_ptr().cast()
+}
+
+/// `fmi2SetDebugLogging`.
+pub unsafe extern "C" fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2SetDebugLogging", mask::ANY, |inst| {
+        let ptrs = arr(categories, n, "fmi2SetDebugLogging: categories")?;
+        let mut names = Vec::with_capacity(n);
+        for &p in ptrs {
+            if p.is_null() {
+                return Err("fmi2SetDebugLogging: a category is a null pointer".into());
+            }
+            names.push(CStr::from_ptr(p));
+        }
+        inst.set_debug_logging(on != fmi2False, &names)
+    })
+}
+
+/// `fmi2Instantiate`: requires a logger, a non-empty instance name and this FMU's GUID.
+pub unsafe extern "C" fn instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: c_int,
+    fmu_guid: fmi2String,
+    _resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let result = catch_unwind(|| {
+        if functions.is_null() {
+            return ptr::null_mut();
+        }
+        let callbacks = unsafe { *functions };
+        let Some(logger) = callbacks.logger else {
+            return ptr::null_mut();
+        };
+        let env = callbacks.componentEnvironment;
+        let complain = |name: &CStr, msg: &str| {
+            let text = std::ffi::CString::new(msg).unwrap_or_default();
+            unsafe {
+                logger(
+                    env,
+                    name.as_ptr(),
+                    fmi2Error,
+                    c"logStatusError".as_ptr(),
+                    c"%s".as_ptr(),
+                    text.as_ptr(),
+                )
+            };
+        };
+        let name = if instance_name.is_null() {
+            c""
+        } else {
+            unsafe { CStr::from_ptr(instance_name) }
+        };
+        if name.is_empty() {
+            complain(name, "fmi2Instantiate: instanceName must be a non-empty string");
+            return ptr::null_mut();
+        }
+        let co_simulation = match fmu_type {
+            0 => false,
+            1 => true,
+            other => {
+                complain(
+                    name,
+                    &format!("fmi2Instantiate: fmuType = {other} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"),
+                );
+                return ptr::null_mut();
+            }
+        };
+        let expected = guid::<M>();
+        let given = if fmu_guid.is_null() {
+            String::new()
+        } else {
+            unsafe { CStr::from_ptr(fmu_guid) }
+                .to_string_lossy()
+                .into_owned()
+        };
+        if given != expected {
+            complain(
+                name,
+                &format!(
+                    "fmi2Instantiate: GUID \"{given}\" does not match this FMU ({} {expected}); \
+                     the modelDescription.xml and the binary are from different builds",
+                    M::INFO.name
+                ),
+            );
+            return ptr::null_mut();
+        }
+        let inst = Box::new(Instance::<M>::new(
+            name.to_owned(),
+            co_simulation,
+            callbacks.logger,
+            env,
+            logging_on != fmi2False,
+        ));
+        Box::into_raw(inst) as fmi2Component
+    });
+    result.unwrap_or(ptr::null_mut())
+}
+
+/// `fmi2FreeInstance`.
+pub unsafe extern "C" fn free_instance<M: Model>(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let _ = catch_unwind(|| {
+        // SAFETY: `c` came from `instantiate::<M>` and is freed once, as the standard requires.
+        drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
+    });
+}
+
+/// `fmi2SetupExperiment`.
+pub unsafe extern "C" fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start: fmi2Real,
+    stop_defined: fmi2Boolean,
+    stop: fmi2Real,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2SetupExperiment", mask::INSTANTIATED, |inst| {
+        inst.setup_experiment(
+            (tolerance_defined != fmi2False).then_some(tolerance),
+            start,
+            (stop_defined != fmi2False).then_some(stop),
+        )
+    })
+}
+
+/// `fmi2EnterInitializationMode`.
+pub unsafe extern "C" fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(c, "fmi2EnterInitializationMode", mask::INSTANTIATED, |inst| {
+        inst.data.mode = Mode::InitializationMode;
+        inst.invalidate();
+        Ok(fmi2OK)
+    })
+}
+
+/// `fmi2ExitInitializationMode`.
+pub unsafe extern "C" fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(c, "fmi2ExitInitializationMode", mask::INIT, |inst| {
+        inst.exit_initialization()
+    })
+}
+
+/// `fmi2Terminate`.
+pub unsafe extern "C" fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(c, "fmi2Terminate", mask::TERMINATE, |inst| {
+        inst.data.mode = Mode::Terminated;
+        Ok(fmi2OK)
+    })
+}
+
+/// `fmi2Reset`.
+pub unsafe extern "C" fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(c, "fmi2Reset", mask::ANY, |inst| {
+        inst.reset();
+        Ok(fmi2OK)
+    })
+}
+
+/// `fmi2GetReal`.
+pub unsafe extern "C" fn get_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    values: *mut fmi2Real,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2GetReal", mask::GET, |inst| {
+        let vr = arr(vr, n, "fmi2GetReal: vr")?;
+        let values = arr_mut(values, n, "fmi2GetReal: value")?;
+        inst.get_real(vr, values)
+    })
+}
+
+/// `fmi2GetInteger`.
+pub unsafe extern "C" fn get_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    values: *mut fmi2Integer,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2GetInteger", mask::GET, |inst| {
+        let vr = arr(vr, n, "fmi2GetInteger: vr")?;
+        let values = arr_mut(values, n, "fmi2GetInteger: value")?;
+        inst.get_integer(vr, values)
+    })
+}
+
+/// `fmi2GetBoolean`.
+pub unsafe extern "C" fn get_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    values: *mut fmi2Boolean,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2GetBoolean", mask::GET, |inst| {
+        let vr = arr(vr, n, "fmi2GetBoolean: vr")?;
+        let values = arr_mut(values, n, "fmi2GetBoolean: value")?;
+        let mut b = vec![false; n];
+        let status = inst.get_boolean(vr, &mut b)?;
+        for (v, b) in values.iter_mut().zip(b) {
+            *v = if b { fmi2True } else { fmi2False };
+        }
+        Ok(status)
+    })
+}
+
+/// `fmi2GetString`: exosim models have no String variables, so any value reference is unknown.
+pub unsafe extern "C" fn get_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    values: *mut fmi2String,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2GetString", mask::GET, |_| {
+        let vr = arr(vr, n, "fmi2GetString: vr")?;
+        arr_mut(values, n, "fmi2GetString: value")?;
+        match vr.first() {
+            Some(v) => Err(format!("fmi2GetString: value reference {v} is not a String variable (this FMU has none)")),
+            None => Ok(fmi2OK),
+        }
+    })
+}
+
+/// `fmi2SetReal`.
+pub unsafe extern "C" fn set_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    values: *const fmi2Real,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2SetReal", mask::SET, |inst| {
+        let vr = arr(vr, n, "fmi2SetReal: vr")?;
+        let values = arr(values, n, "fmi2SetReal: value")?;
+        inst.set_real(vr, values)
+    })
+}
+
+/// `fmi2SetInteger`.
+pub unsafe extern "C" fn set_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    values: *const fmi2Integer,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2SetInteger", mask::SET, |inst| {
+        let vr = arr(vr, n, "fmi2SetInteger: vr")?;
+        let values = arr(values, n, "fmi2SetInteger: value")?;
+        inst.set_integer(vr, values)
+    })
+}
+
+/// `fmi2SetBoolean`.
+pub unsafe extern "C" fn set_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    values: *const fmi2Boolean,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2SetBoolean", mask::SET, |inst| {
+        let vr = arr(vr, n, "fmi2SetBoolean: vr")?;
+        let values = arr(values, n, "fmi2SetBoolean: value")?;
+        let b: Vec<bool> = values.iter().map(|&v| v != fmi2False).collect();
+        inst.set_boolean(vr, &b)
+    })
+}
+
+/// `fmi2SetString`: no String variables.
+pub unsafe extern "C" fn set_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    values: *const fmi2String,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2SetString", mask::SET, |_| {
+        let vr = arr(vr, n, "fmi2SetString: vr")?;
+        arr(values, n, "fmi2SetString: value")?;
+        match vr.first() {
+            Some(v) => Err(format!("fmi2SetString: value reference {v} is not a String variable (this FMU has none)")),
+            None => Ok(fmi2OK),
+        }
+    })
+}
+
+/// `fmi2GetFMUstate`: a copy of the instance data; reuses `*state` when it is one of ours.
+pub unsafe extern "C" fn get_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2GetFMUstate", mask::ANY, |inst| {
+        out_ptr(state, "fmi2GetFMUstate: FMUstate")?;
+        let existing = *state as *mut SavedState<M>;
+        if !existing.is_null() {
+            if (*existing).magic != STATE_MAGIC {
+                return Err("fmi2GetFMUstate: *FMUstate is not null and not a state of this FMU".into());
+            }
+            (*existing).snapshot = inst.data.clone();
+        } else {
+            let saved = Box::new(SavedState {
+                magic: STATE_MAGIC,
+                snapshot: inst.data.clone(),
+            });
+            *state = Box::into_raw(saved) as fmi2FMUstate;
+        }
+        Ok(fmi2OK)
+    })
+}
+
+unsafe fn saved<'a, M: Model>(state: fmi2FMUstate, function: &str) -> Result<&'a SavedState<M>, String> {
+    let s = state as *const SavedState<M>;
+    if s.is_null() {
+        return Err(format!("{function}: FMUstate is a null pointer"));
+    }
+    // SAFETY: a non-null FMUstate was made by get_fmu_state/deserialize of this FMU; the magic
+    // number catches gross misuse.
+    let s = unsafe { &*s };
+    if s.magic != STATE_MAGIC {
+        return Err(format!("{function}: FMUstate is not a state of this FMU"));
+    }
+    Ok(s)
+}
+
+/// `fmi2SetFMUstate`.
+pub unsafe extern "C" fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    guarded::<M>(c, "fmi2SetFMUstate", mask::ANY, |inst| {
+        let s = saved::<M>(state, "fmi2SetFMUstate")?;
+        inst.restore(&s.snapshot);
+        Ok(fmi2OK)
+    })
+}
+
+/// `fmi2FreeFMUstate`.
+pub unsafe extern "C" fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    guarded::<M>(c, "fmi2FreeFMUstate", mask::ANY, |_| {
+        if state.is_null() || (*state).is_null() {
+            return Ok(fmi2OK);
+        }
+        saved::<M>(*state, "fmi2FreeFMUstate")?;
+        let mut boxed = Box::from_raw(*state as *mut SavedState<M>);
+        boxed.magic = 0;
+        drop(boxed);
+        *state = ptr::null_mut();
+        Ok(fmi2OK)
+    })
+}
+
+fn serialize_state<M: Model>(s: &Snapshot<M>) -> Result<Vec<u8>, String> {
+    serde_json::to_vec(&SerializedState {
+        model: M::INFO.name.to_string(),
+        guid: guid::<M>(),
+        snapshot: s.clone(),
+    })
+    .map_err(|e| format!("cannot serialize the FMU state: {e}"))
+}
+
+/// `fmi2SerializedFMUstateSize`.
+pub unsafe extern "C" fn serialized_fmu_state_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2SerializedFMUstateSize", mask::ANY, |_| {
+        out_ptr(size, "fmi2SerializedFMUstateSize: size")?;
+        let s = saved::<M>(state, "fmi2SerializedFMUstateSize")?;
+        *size = serialize_state(&s.snapshot)?.len();
+        Ok(fmi2OK)
+    })
+}
+
+/// `fmi2SerializeFMUstate`.
+pub unsafe extern "C" fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2SerializeFMUstate", mask::ANY, |_| {
+        let s = saved::<M>(state, "fmi2SerializeFMUstate")?;
+        let data = serialize_state(&s.snapshot)?;
+        if data.len() > size {
+            return Err(format!(
+                "fmi2SerializeFMUstate: size = {size} but the state needs {} bytes (ask fmi2SerializedFMUstateSize)",
+                data.len()
+            ));
+        }
+        let out = arr_mut(bytes, data.len(), "fmi2SerializeFMUstate: serializedState")?;
+        for (o, b) in out.iter_mut().zip(&data) {
+            *o = *b as fmi2Byte;
+        }
+        Ok(fmi2OK)
+    })
+}
+
+/// `fmi2DeSerializeFMUstate`.
+pub unsafe extern "C" fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2DeSerializeFMUstate", mask::ANY, |_| {
+        out_ptr(state, "fmi2DeSerializeFMUstate: FMUstate")?;
+        let data = arr(bytes as *const u8, size, "fmi2DeSerializeFMUstate: serializedState")?;
+        let parsed: SerializedState<M> = serde_json::from_slice(data)
+            .map_err(|e| format!("fmi2DeSerializeFMUstate: not a serialized state of this FMU: {e}"))?;
+        if parsed.guid != guid::<M>() {
+            return Err(format!(
+                "fmi2DeSerializeFMUstate: the state was saved by {} {}, not by this FMU",
+                parsed.model, parsed.guid
+            ));
+        }
+        let existing = *state as *mut SavedState<M>;
+        if !existing.is_null() && (*existing).magic == STATE_MAGIC {
+            (*existing).snapshot = parsed.snapshot;
+        } else {
+            *state = Box::into_raw(Box::new(SavedState {
+                magic: STATE_MAGIC,
+                snapshot: parsed.snapshot,
+            })) as fmi2FMUstate;
+        }
+        Ok(fmi2OK)
+    })
+}
+
+/// `fmi2GetDirectionalDerivative`.
+pub unsafe extern "C" fn get_directional_derivative<M: Model>(
+    c: fmi2Component,
+    unknown: *const fmi2ValueReference,
+    n_unknown: usize,
+    known: *const fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2GetDirectionalDerivative", mask::GET, |inst| {
+        let unknown = arr(unknown, n_unknown, "fmi2GetDirectionalDerivative: vUnknown_ref")?;
+        let known = arr(known, n_known, "fmi2GetDirectionalDerivative: vKnown_ref")?;
+        let dv_known = arr(dv_known, n_known, "fmi2GetDirectionalDerivative: dvKnown")?;
+        let dv_unknown = arr_mut(dv_unknown, n_unknown, "fmi2GetDirectionalDerivative: dvUnknown")?;
+        inst.directional_derivative(unknown, known, dv_known, dv_unknown)
+    })
+}
+
+// ---- Model Exchange ----
+
+/// `fmi2EnterEventMode`.
+pub unsafe extern "C" fn enter_event_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(c, "fmi2EnterEventMode", mask::EVENT_OR_CT, |inst| {
+        inst.check_kind("fmi2EnterEventMode", false)?;
+        inst.data.mode = Mode::EventMode;
+        Ok(fmi2OK)
+    })
+}
+
+/// `fmi2NewDiscreteStates`: exosim models have no discrete states or time events.
+pub unsafe extern "C" fn new_discrete_states<M: Model>(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status {
+    guarded::<M>(c, "fmi2NewDiscreteStates", mask::EVENT, |inst| {
+        inst.check_kind("fmi2NewDiscreteStates", false)?;
+        out_ptr(info, "fmi2NewDiscreteStates: eventInfo")?;
+        *info = fmi2EventInfo::default();
+        Ok(fmi2OK)
+    })
+}
+
+/// `fmi2EnterContinuousTimeMode`.
+pub unsafe extern "C" fn enter_continuous_time_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(c, "fmi2EnterContinuousTimeMode", mask::EVENT, |inst| {
+        inst.check_kind("fmi2EnterContinuousTimeMode", false)?;
+        inst.data.mode = Mode::ContinuousTimeMode;
+        Ok(fmi2OK)
+    })
+}
+
+/// `fmi2CompletedIntegratorStep`.
+pub unsafe extern "C" fn completed_integrator_step<M: Model>(
+    c: fmi2Component,
+    _no_prior: fmi2Boolean,
+    enter_event_mode: *mut fmi2Boolean,
+    terminate_simulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2CompletedIntegratorStep", mask::CT, |inst| {
+        inst.check_kind("fmi2CompletedIntegratorStep", false)?;
+        out_ptr(enter_event_mode, "fmi2CompletedIntegratorStep: enterEventMode")?;
+        out_ptr(terminate_simulation, "fmi2CompletedIntegratorStep: terminateSimulation")?;
+        *enter_event_mode = fmi2False;
+        *terminate_simulation = fmi2False;
+        Ok(fmi2OK)
+    })
+}
+
+/// `fmi2SetTime`.
+pub unsafe extern "C" fn set_time<M: Model>(c: fmi2Component, t: fmi2Real) -> fmi2Status {
+    guarded::<M>(c, "fmi2SetTime", mask::EVENT_OR_CT, |inst| {
+        inst.check_kind("fmi2SetTime", false)?;
+        inst.set_time(t)
+    })
+}
+
+/// `fmi2SetContinuousStates`.
+pub unsafe extern "C" fn set_continuous_states<M: Model>(c: fmi2Component, x: *const fmi2Real, n: usize) -> fmi2Status {
+    guarded::<M>(c, "fmi2SetContinuousStates", mask::CT, |inst| {
+        inst.check_kind("fmi2SetContinuousStates", false)?;
+        let x = arr(x, n, "fmi2SetContinuousStates: x")?;
+        inst.set_states(x)
+    })
+}
+
+/// `fmi2GetDerivatives`.
+pub unsafe extern "C" fn get_derivatives<M: Model>(c: fmi2Component, dx: *mut fmi2Real, n: usize) -> fmi2Status {
+    guarded::<M>(c, "fmi2GetDerivatives", mask::ME_GET, |inst| {
+        inst.check_kind("fmi2GetDerivatives", false)?;
+        let dx = arr_mut(dx, n, "fmi2GetDerivatives: derivatives")?;
+        inst.get_derivatives(dx)
+    })
+}
+
+/// `fmi2GetEventIndicators`: exosim models have none.
+pub unsafe extern "C" fn get_event_indicators<M: Model>(c: fmi2Component, _z: *mut fmi2Real, n: usize) -> fmi2Status {
+    guarded::<M>(c, "fmi2GetEventIndicators", mask::ME_GET, |inst| {
+        inst.check_kind("fmi2GetEventIndicators", false)?;
+        if n != 0 {
+            return Err(format!("fmi2GetEventIndicators: ni = {n}, but the model has 0 event indicators"));
+        }
+        Ok(fmi2OK)
+    })
+}
+
+/// `fmi2GetContinuousStates`.
+pub unsafe extern "C" fn get_continuous_states<M: Model>(c: fmi2Component, x: *mut fmi2Real, n: usize) -> fmi2Status {
+    guarded::<M>(c, "fmi2GetContinuousStates", mask::ME_GET, |inst| {
+        inst.check_kind("fmi2GetContinuousStates", false)?;
+        let x = arr_mut(x, n, "fmi2GetContinuousStates: x")?;
+        inst.get_states(x)
+    })
+}
+
+/// `fmi2GetNominalsOfContinuousStates`.
+pub unsafe extern "C" fn get_nominals_of_continuous_states<M: Model>(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    n: usize,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2GetNominalsOfContinuousStates", mask::NOMINALS, |inst| {
+        inst.check_kind("fmi2GetNominalsOfContinuousStates", false)?;
+        let x = arr_mut(x, n, "fmi2GetNominalsOfContinuousStates: x_nominal")?;
+        inst.get_nominals(x)
+    })
+}
+
+// ---- Co-Simulation ----
+
+/// `fmi2SetRealInputDerivatives`: not offered (`canInterpolateInputs="false"`).
+pub unsafe extern "C" fn set_real_input_derivatives<M: Model>(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _n: usize,
+    _order: *const fmi2Integer,
+    _values: *const fmi2Real,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2SetRealInputDerivatives", mask::ANY, |inst| {
+        inst.check_kind("fmi2SetRealInputDerivatives", true)?;
+        Err("fmi2SetRealInputDerivatives: this FMU does not interpolate inputs (canInterpolateInputs=\"false\")".into())
+    })
+}
+
+/// `fmi2GetRealOutputDerivatives`: not offered (`maxOutputDerivativeOrder="0"`).
+pub unsafe extern "C" fn get_real_output_derivatives<M: Model>(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _n: usize,
+    _order: *const fmi2Integer,
+    _values: *mut fmi2Real,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2GetRealOutputDerivatives", mask::ANY, |inst| {
+        inst.check_kind("fmi2GetRealOutputDerivatives", true)?;
+        Err("fmi2GetRealOutputDerivatives: this FMU provides no output derivatives (maxOutputDerivativeOrder=\"0\")".into())
+    })
+}
+
+/// `fmi2DoStep`.
+pub unsafe extern "C" fn do_step<M: Model>(
+    c: fmi2Component,
+    current_communication_point: fmi2Real,
+    communication_step_size: fmi2Real,
+    _no_set_fmu_state_prior: fmi2Boolean,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2DoStep", mask::DO_STEP, |inst| {
+        inst.check_kind("fmi2DoStep", true)?;
+        inst.do_step(current_communication_point, communication_step_size)
+    })
+}
+
+/// `fmi2CancelStep`: steps are synchronous, so there is never one to cancel.
+pub unsafe extern "C" fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(c, "fmi2CancelStep", mask::ANY, |inst| {
+        inst.check_kind("fmi2CancelStep", true)?;
+        Err("fmi2CancelStep: Illegal call sequence (steps are synchronous; none is in progress)".into())
+    })
+}
+
+fn status_kind(function: &str, kind: c_int) -> Result<fmi2StatusKind, String> {
+    Ok(match kind {
+        0 => fmi2StatusKind::fmi2DoStepStatus,
+        1 => fmi2StatusKind::fmi2PendingStatus,
+        2 => fmi2StatusKind::fmi2LastSuccessfulTime,
+        3 => fmi2StatusKind::fmi2Terminated,
+        other => return Err(format!("{function}: {other} is not an fmi2StatusKind")),
+    })
+}
+
+/// `fmi2GetStatus` (fmi2DoStepStatus: status of the last step).
+pub unsafe extern "C" fn get_status<M: Model>(c: fmi2Component, kind: c_int, value: *mut fmi2Status) -> fmi2Status {
+    guarded::<M>(c, "fmi2GetStatus", mask::STATUS, |inst| {
+        inst.check_kind("fmi2GetStatus", true)?;
+        out_ptr(value, "fmi2GetStatus: value")?;
+        match status_kind("fmi2GetStatus", kind)? {
+            fmi2StatusKind::fmi2DoStepStatus => {
+                *value = inst.last_step_status;
+                Ok(fmi2OK)
+            }
+            k => Err(format!("fmi2GetStatus: {k:?} has no fmi2Status value")),
+        }
+    })
+}
+
+/// `fmi2GetRealStatus` (fmi2LastSuccessfulTime).
+pub unsafe extern "C" fn get_real_status<M: Model>(c: fmi2Component, kind: c_int, value: *mut fmi2Real) -> fmi2Status {
+    guarded::<M>(c, "fmi2GetRealStatus", mask::STATUS, |inst| {
+        inst.check_kind("fmi2GetRealStatus", true)?;
+        out_ptr(value, "fmi2GetRealStatus: value")?;
+        match status_kind("fmi2GetRealStatus", kind)? {
+            fmi2StatusKind::fmi2LastSuccessfulTime => {
+                *value = inst.data.last_successful_time;
+                Ok(fmi2OK)
+            }
+            k => Err(format!("fmi2GetRealStatus: {k:?} has no Real value")),
+        }
+    })
+}
+
+/// `fmi2GetIntegerStatus`: no Integer status is defined by FMI 2.0.
+pub unsafe extern "C" fn get_integer_status<M: Model>(c: fmi2Component, kind: c_int, value: *mut fmi2Integer) -> fmi2Status {
+    guarded::<M>(c, "fmi2GetIntegerStatus", mask::STATUS, |inst| {
+        inst.check_kind("fmi2GetIntegerStatus", true)?;
+        out_ptr(value, "fmi2GetIntegerStatus: value")?;
+        let k = status_kind("fmi2GetIntegerStatus", kind)?;
+        Err(format!("fmi2GetIntegerStatus: {k:?} has no Integer value"))
+    })
+}
+
+/// `fmi2GetBooleanStatus` (fmi2Terminated: exosim FMUs never ask to stop).
+pub unsafe extern "C" fn get_boolean_status<M: Model>(c: fmi2Component, kind: c_int, value: *mut fmi2Boolean) -> fmi2Status {
+    guarded::<M>(c, "fmi2GetBooleanStatus", mask::STATUS, |inst| {
+        inst.check_kind("fmi2GetBooleanStatus", true)?;
+        out_ptr(value, "fmi2GetBooleanStatus: value")?;
+        match status_kind("fmi2GetBooleanStatus", kind)? {
+            fmi2StatusKind::fmi2Terminated => {
+                *value = fmi2False;
+                Ok(fmi2OK)
+            }
+            k => Err(format!("fmi2GetBooleanStatus: {k:?} has no Boolean value")),
+        }
+    })
+}
+
+/// `fmi2GetStringStatus` (fmi2PendingStatus: never pending).
+pub unsafe extern "C" fn get_string_status<M: Model>(c: fmi2Component, kind: c_int, value: *mut fmi2String) -> fmi2Status {
+    guarded::<M>(c, "fmi2GetStringStatus", mask::STATUS, |inst| {
+        inst.check_kind("fmi2GetStringStatus", true)?;
+        out_ptr(value, "fmi2GetStringStatus: value")?;
+        match status_kind("fmi2GetStringStatus", kind)? {
+            fmi2StatusKind::fmi2PendingStatus => {
+                *value = c"".as_ptr();
+                Ok(fmi2OK)
+            }
+            k => Err(format!("fmi2GetStringStatus: {k:?} has no String value")),
+        }
+    })
+}

@@ -1,0 +1,722 @@
+//! One FMU instance: the model, the FMI 2.0 call-sequence state machine, the host's logger and
+//! the co-simulation stepping. Safe Rust; [`super::export`] converts the C arguments.
+
+use std::ffi::{CStr, CString};
+
+use serde::{Deserialize, Serialize};
+
+use super::abi::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use super::{variables, DEFAULT_TOLERANCE, LOG_CATEGORIES};
+use crate::model::{
+    jacobian_fd, real_inputs, real_outputs, solver, Causality, Initial, Jacobian, Model,
+    Variability, Variable, VariableType,
+};
+
+/// States of the FMI 2.0 state machine (one bit each, so a function's allowed set is a mask).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Mode {
+    /// After `fmi2Instantiate` or `fmi2Reset`.
+    Instantiated = 1 << 0,
+    /// Between `fmi2EnterInitializationMode` and `fmi2ExitInitializationMode`.
+    InitializationMode = 1 << 1,
+    /// Model Exchange event mode.
+    EventMode = 1 << 2,
+    /// Model Exchange continuous-time mode.
+    ContinuousTimeMode = 1 << 3,
+    /// Co-Simulation: ready for the next `fmi2DoStep`.
+    StepComplete = 1 << 4,
+    /// Co-Simulation: the last step was discarded.
+    StepFailed = 1 << 5,
+    /// After `fmi2Terminate`.
+    Terminated = 1 << 6,
+    /// After a panic: only `fmi2FreeInstance` is allowed.
+    Fatal = 1 << 7,
+}
+
+/// Allowed-state masks of the FMI 2.0 functions (spec tables of sections 3.2.3 and 4.2.4).
+pub mod mask {
+    use super::Mode::*;
+    /// Any state but Fatal.
+    pub const ANY: u32 = Instantiated as u32
+        | InitializationMode as u32
+        | EventMode as u32
+        | ContinuousTimeMode as u32
+        | StepComplete as u32
+        | StepFailed as u32
+        | Terminated as u32;
+    /// Where values may be read.
+    pub const GET: u32 = ANY & !(Instantiated as u32);
+    /// Where some value may be set (which ones is checked per variable).
+    pub const SET: u32 = Instantiated as u32
+        | InitializationMode as u32
+        | EventMode as u32
+        | ContinuousTimeMode as u32
+        | StepComplete as u32;
+    /// `fmi2SetupExperiment`, `fmi2EnterInitializationMode`.
+    pub const INSTANTIATED: u32 = Instantiated as u32;
+    /// `fmi2ExitInitializationMode`.
+    pub const INIT: u32 = InitializationMode as u32;
+    /// `fmi2Terminate`.
+    pub const TERMINATE: u32 =
+        EventMode as u32 | ContinuousTimeMode as u32 | StepComplete as u32 | StepFailed as u32;
+    /// `fmi2EnterEventMode`, `fmi2SetTime`.
+    pub const EVENT_OR_CT: u32 = EventMode as u32 | ContinuousTimeMode as u32;
+    /// `fmi2NewDiscreteStates`, `fmi2EnterContinuousTimeMode`.
+    pub const EVENT: u32 = EventMode as u32;
+    /// `fmi2CompletedIntegratorStep`, `fmi2SetContinuousStates`.
+    pub const CT: u32 = ContinuousTimeMode as u32;
+    /// `fmi2GetDerivatives`, `fmi2GetEventIndicators`, `fmi2GetContinuousStates`.
+    pub const ME_GET: u32 = InitializationMode as u32
+        | EventMode as u32
+        | ContinuousTimeMode as u32
+        | Terminated as u32;
+    /// `fmi2GetNominalsOfContinuousStates`.
+    pub const NOMINALS: u32 = ME_GET | Instantiated as u32;
+    /// `fmi2DoStep`.
+    pub const DO_STEP: u32 = StepComplete as u32;
+    /// `fmi2Get*Status`.
+    pub const STATUS: u32 = StepComplete as u32 | StepFailed as u32 | Terminated as u32;
+}
+
+/// Everything an `fmi2FMUstate` saves: restoring it restores the continuation exactly.
+#[derive(Clone, Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct Snapshot<M: Model> {
+    /// The model (parameters, inputs, states, outputs, internal data).
+    pub model: M,
+    /// Current time [s].
+    pub time: f64,
+    /// State-machine state.
+    pub mode: Mode,
+    /// Stop time from `fmi2SetupExperiment`, if defined.
+    pub stop_time: Option<f64>,
+    /// Tolerance from `fmi2SetupExperiment`, if defined.
+    pub setup_tolerance: Option<f64>,
+    /// Value of the `solver.relativeTolerance` parameter.
+    pub tolerance: f64,
+    /// First internal step the integrator tries in the next communication step [s].
+    pub next_first_step: f64,
+    /// End time of the last successful communication step [s].
+    pub last_successful_time: f64,
+}
+
+impl<M: Model> Snapshot<M> {
+    fn fresh() -> Self {
+        Self {
+            model: M::default(),
+            time: 0.0,
+            mode: Mode::Instantiated,
+            stop_time: None,
+            setup_tolerance: None,
+            tolerance: DEFAULT_TOLERANCE,
+            next_first_step: 0.0,
+            last_successful_time: 0.0,
+        }
+    }
+}
+
+/// Counters of the internal integrator since instantiation (not part of the saved state).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct SolverTotals {
+    /// Communication steps taken.
+    pub communication_steps: u64,
+    /// Accepted internal steps.
+    pub internal_steps: u64,
+    /// Rejected internal steps.
+    pub rejected_steps: u64,
+}
+
+/// One FMU instance.
+pub struct Instance<M: Model> {
+    /// Instance name given by the host.
+    pub name: CString,
+    /// Co-Simulation (true) or Model Exchange instance.
+    pub co_simulation: bool,
+    logger: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    logging_on: bool,
+    categories: Vec<bool>,
+    /// Every variable of the FMU (the model's and the adapter's).
+    pub vars: Vec<Variable>,
+    /// The state that `fmi2GetFMUstate` saves.
+    pub data: Snapshot<M>,
+    outputs_valid: bool,
+    /// Integrator counters.
+    pub totals: SolverTotals,
+    /// Status of the last `fmi2DoStep`.
+    pub last_step_status: fmi2Status,
+}
+
+// SAFETY: the logger callback and the environment pointer belong to the host, which the FMI
+// standard obliges to use an instance from one thread at a time; nothing else is shared.
+unsafe impl<M: Model> Send for Instance<M> {}
+
+/// Result of a function body: Ok(status) or a refusal with its reason.
+pub type Outcome = Result<fmi2Status, String>;
+
+impl<M: Model> Instance<M> {
+    /// A new instance in state Instantiated.
+    pub fn new(
+        name: CString,
+        co_simulation: bool,
+        logger: fmi2CallbackLogger,
+        environment: fmi2ComponentEnvironment,
+        logging_on: bool,
+    ) -> Self {
+        Self {
+            name,
+            co_simulation,
+            logger,
+            environment,
+            logging_on,
+            categories: vec![true; LOG_CATEGORIES.len()],
+            vars: variables::<M>(),
+            data: Snapshot::fresh(),
+            outputs_valid: false,
+            totals: SolverTotals::default(),
+            last_step_status: fmi2Status::fmi2OK,
+        }
+    }
+
+    /// Sends a message to the host's logger. Errors and fatal errors are always sent; other
+    /// categories only when logging is on and the category enabled.
+    pub fn log(&self, status: fmi2Status, category: &str, message: &str) {
+        let always = matches!(status, fmi2Status::fmi2Error | fmi2Status::fmi2Fatal);
+        if !always && !self.category_enabled(category) {
+            return;
+        }
+        let Some(logger) = self.logger else { return };
+        let text = CString::new(message.replace('\0', " ")).unwrap_or_default();
+        let cat = CString::new(category).unwrap_or_default();
+        // SAFETY: the logger is the host's variadic callback; "%s" consumes exactly one C string.
+        unsafe {
+            logger(
+                self.environment,
+                self.name.as_ptr(),
+                status,
+                cat.as_ptr(),
+                c"%s".as_ptr(),
+                text.as_ptr(),
+            );
+        }
+    }
+
+    /// Whether messages of `category` are currently sent.
+    pub fn category_enabled(&self, category: &str) -> bool {
+        self.logging_on
+            && LOG_CATEGORIES
+                .iter()
+                .position(|(c, _)| *c == category)
+                .is_none_or(|i| self.categories[i])
+    }
+
+    /// `fmi2SetDebugLogging`.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&CStr]) -> Outcome {
+        let mut wanted = Vec::new();
+        for c in categories {
+            let name = c.to_string_lossy();
+            match LOG_CATEGORIES.iter().position(|(n, _)| *n == name) {
+                Some(i) => wanted.push(i),
+                None => {
+                    let known: Vec<&str> = LOG_CATEGORIES.iter().map(|c| c.0).collect();
+                    return Err(format!(
+                        "fmi2SetDebugLogging: unknown log category \"{name}\" (known: {})",
+                        known.join(", ")
+                    ));
+                }
+            }
+        }
+        self.logging_on = on;
+        if wanted.is_empty() {
+            self.categories.fill(true);
+        } else {
+            for i in wanted {
+                self.categories[i] = on;
+            }
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// Checks that `function` may be called in the current state.
+    pub fn check_mode(&self, function: &str, allowed: u32) -> Result<(), String> {
+        if self.data.mode as u32 & allowed == 0 {
+            return Err(format!(
+                "{function}: Illegal call sequence (the instance is in state {:?}).",
+                self.data.mode
+            ));
+        }
+        Ok(())
+    }
+
+    /// Checks that a function of one interface type is called on an instance of that type.
+    pub fn check_kind(&self, function: &str, co_simulation: bool) -> Result<(), String> {
+        if self.co_simulation != co_simulation {
+            let (is, wants) = if self.co_simulation {
+                ("Co-Simulation", "Model Exchange")
+            } else {
+                ("Model Exchange", "Co-Simulation")
+            };
+            return Err(format!(
+                "{function} is a {wants} function but this instance was instantiated for {is}"
+            ));
+        }
+        Ok(())
+    }
+
+    /// `fmi2Reset`: back to Instantiated with start values, keeping logger and name.
+    pub fn reset(&mut self) {
+        self.data = Snapshot::fresh();
+        self.outputs_valid = false;
+        self.last_step_status = fmi2Status::fmi2OK;
+    }
+
+    /// Marks outputs as stale after time, states, inputs or parameters changed.
+    pub fn invalidate(&mut self) {
+        self.outputs_valid = false;
+    }
+
+    /// Restores a snapshot (`fmi2SetFMUstate`, deserialization).
+    pub fn restore(&mut self, snapshot: &Snapshot<M>) {
+        self.data = snapshot.clone();
+        self.outputs_valid = false;
+    }
+
+    fn ensure_outputs(&mut self) {
+        if !self.outputs_valid {
+            let t = self.data.time;
+            self.data.model.calculate(t);
+            self.outputs_valid = true;
+        }
+    }
+
+    fn variable(&self, function: &str, vr: u32) -> Result<&Variable, String> {
+        self.vars.get(vr as usize).ok_or_else(|| {
+            format!(
+                "{function}: unknown value reference {vr} (this FMU has value references 0 to {})",
+                self.vars.len() - 1
+            )
+        })
+    }
+
+    fn expect_kind(
+        &self,
+        function: &str,
+        vr: u32,
+        kind: VariableType,
+    ) -> Result<&Variable, String> {
+        let v = self.variable(function, vr)?;
+        if v.kind != kind {
+            return Err(format!(
+                "{function}: value reference {vr} is {} of type {:?}, not {kind:?}",
+                v.name, v.kind
+            ));
+        }
+        Ok(v)
+    }
+
+    fn is_tolerance(&self, vr: u32) -> bool {
+        M::N_STATES > 0 && vr as usize == M::VARIABLES.len()
+    }
+
+    /// `fmi2GetReal`.
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Outcome {
+        for &vr in vrs {
+            self.expect_kind("fmi2GetReal", vr, VariableType::Real)?;
+        }
+        self.ensure_outputs();
+        let mut dx: Option<Vec<f64>> = None;
+        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
+            let v = self.vars[vr as usize];
+            *out = if self.is_tolerance(vr) {
+                self.data.tolerance
+            } else if let Some(state_vr) = v.derivative_of {
+                let dx = dx.get_or_insert_with(|| {
+                    let mut d = vec![0.0; M::N_STATES];
+                    self.data.model.derivatives(self.data.time, &mut d);
+                    d
+                });
+                let i = self.vars[state_vr as usize].state_index.unwrap_or(0);
+                dx[i]
+            } else {
+                self.data.model.get_real(vr).unwrap_or(f64::NAN)
+            };
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetInteger`.
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Outcome {
+        for &vr in vrs {
+            self.expect_kind("fmi2GetInteger", vr, VariableType::Integer)?;
+        }
+        self.ensure_outputs();
+        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
+            *out = self.data.model.get_integer(vr).unwrap_or(0);
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetBoolean`.
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Outcome {
+        for &vr in vrs {
+            self.expect_kind("fmi2GetBoolean", vr, VariableType::Boolean)?;
+        }
+        self.ensure_outputs();
+        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
+            *out = self.data.model.get_boolean(vr).unwrap_or(false);
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// Whether variable `v` may be set in the current state; the error says why not.
+    fn check_settable(&self, function: &str, v: &Variable) -> Result<(), String> {
+        use Mode::*;
+        let mode = self.data.mode;
+        let before_init = matches!(mode, Instantiated | InitializationMode);
+        let ok = match (v.causality, v.variability) {
+            (_, Variability::Constant) => false,
+            (Causality::Input, _) => true,
+            (Causality::Parameter, Variability::Tunable) => {
+                before_init || matches!(mode, EventMode | StepComplete)
+            }
+            (Causality::Parameter, _) => before_init,
+            (Causality::Output | Causality::Local, _) => {
+                matches!(v.effective_initial(), Some(Initial::Exact | Initial::Approx))
+                    && (mode == Instantiated
+                        || (mode == InitializationMode
+                            && v.effective_initial() == Some(Initial::Exact)))
+            }
+            (Causality::CalculatedParameter, _) => false,
+        };
+        if ok {
+            return Ok(());
+        }
+        let why = match (v.causality, v.variability) {
+            (Causality::Parameter, Variability::Fixed) => {
+                "it is a fixed parameter, settable only before fmi2ExitInitializationMode"
+            }
+            (Causality::Output | Causality::Local | Causality::CalculatedParameter, _) => {
+                "it is computed by the model (only start values may be set before initialization)"
+            }
+            (_, Variability::Constant) => "it is a constant",
+            _ => "it is not settable now",
+        };
+        Err(format!(
+            "{function}: cannot set {} in state {mode:?}: {why}",
+            v.name
+        ))
+    }
+
+    /// `fmi2SetReal`: all values are checked first; on a refusal nothing is changed.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Outcome {
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let v = self.expect_kind("fmi2SetReal", vr, VariableType::Real)?;
+            self.check_settable("fmi2SetReal", v)?;
+            v.check_range(value).map_err(|e| format!("fmi2SetReal: {e}"))?;
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            if self.is_tolerance(vr) {
+                self.data.tolerance = value;
+            } else {
+                self.data.model.set_real(vr, value);
+                self.data.model.on_set(vr);
+            }
+        }
+        self.invalidate();
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2SetInteger`.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Outcome {
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let v = self.expect_kind("fmi2SetInteger", vr, VariableType::Integer)?;
+            self.check_settable("fmi2SetInteger", v)?;
+            v.check_range(value as f64)
+                .map_err(|e| format!("fmi2SetInteger: {e}"))?;
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            self.data.model.set_integer(vr, value);
+            self.data.model.on_set(vr);
+        }
+        self.invalidate();
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2SetBoolean`.
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Outcome {
+        for &vr in vrs {
+            let v = self.expect_kind("fmi2SetBoolean", vr, VariableType::Boolean)?;
+            self.check_settable("fmi2SetBoolean", v)?;
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            self.data.model.set_boolean(vr, value);
+            self.data.model.on_set(vr);
+        }
+        self.invalidate();
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2SetupExperiment`.
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Outcome {
+        if !start.is_finite() {
+            return Err(format!("fmi2SetupExperiment: startTime = {start} is not finite"));
+        }
+        if let Some(stop) = stop {
+            if !(stop >= start) {
+                return Err(format!(
+                    "fmi2SetupExperiment: stopTime = {stop} is before startTime = {start}"
+                ));
+            }
+        }
+        if let Some(tol) = tolerance {
+            if !(tol > 0.0 && tol.is_finite()) {
+                return Err(format!(
+                    "fmi2SetupExperiment: tolerance = {tol} must be a positive number"
+                ));
+            }
+        }
+        self.data.time = start;
+        self.data.last_successful_time = start;
+        self.data.stop_time = stop;
+        self.data.setup_tolerance = tolerance;
+        self.invalidate();
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2ExitInitializationMode`: checks the parameters, computes the initial state.
+    pub fn exit_initialization(&mut self) -> Outcome {
+        self.data
+            .model
+            .validate()
+            .map_err(|e| format!("fmi2ExitInitializationMode: invalid parameters: {e}"))?;
+        let mut model = self.data.model.clone();
+        model
+            .initialize(self.data.time)
+            .map_err(|e| format!("fmi2ExitInitializationMode: initialization failed: {e}"))?;
+        let mut x = vec![0.0; M::N_STATES];
+        model.get_states(&mut x);
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            let name = self.vars[M::STATE_VRS[i] as usize].name;
+            return Err(format!(
+                "fmi2ExitInitializationMode: the initial value of state {name} is {}",
+                x[i]
+            ));
+        }
+        self.data.model = model;
+        self.data.mode = if self.co_simulation {
+            Mode::StepComplete
+        } else {
+            Mode::EventMode
+        };
+        self.invalidate();
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// Relative tolerance of the internal integrator in use.
+    pub fn effective_tolerance(&self) -> f64 {
+        match self.data.setup_tolerance {
+            Some(t) => t.min(self.data.tolerance),
+            None => self.data.tolerance,
+        }
+    }
+
+    /// `fmi2DoStep`: integrates from `t` to `t + h` with inputs held.
+    pub fn do_step(&mut self, t: f64, h: f64) -> Outcome {
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(format!(
+                "fmi2DoStep: communicationStepSize = {h} must be a finite number > 0"
+            ));
+        }
+        let now = self.data.time;
+        let window = (1e-5 * h).max(1e-9 * (1.0 + now.abs()));
+        if !t.is_finite() || (t - now).abs() > window {
+            return Err(format!(
+                "fmi2DoStep: currentCommunicationPoint = {t} does not continue the previous step, \
+                 which ended at t = {now}"
+            ));
+        }
+        let end = t + h;
+        if let Some(stop) = self.data.stop_time {
+            if end > stop + window {
+                return Err(format!(
+                    "fmi2DoStep: the step [{t}, {end}] goes past the stop time {stop} set in \
+                     fmi2SetupExperiment"
+                ));
+            }
+        }
+        let rtol = self.effective_tolerance();
+        // Internal error control is set tighter than the requested tolerance so that the
+        // global error over many steps stays within it.
+        match solver::integrate(
+            &mut self.data.model,
+            t,
+            end,
+            rtol * 0.1,
+            self.data.next_first_step,
+        ) {
+            Ok(report) => {
+                self.data.time = end;
+                self.data.last_successful_time = end;
+                if report.last_step > 0.0 {
+                    self.data.next_first_step = report.last_step;
+                }
+                self.totals.communication_steps += 1;
+                self.totals.internal_steps += report.steps as u64;
+                self.totals.rejected_steps += report.rejected as u64;
+                self.invalidate();
+                if self.category_enabled("logSolver") {
+                    self.log(
+                        fmi2Status::fmi2OK,
+                        "logSolver",
+                        &format!(
+                            "fmi2DoStep [{t}, {end}]: {} internal steps, {} rejected, last step {:e} s",
+                            report.steps, report.rejected, report.last_step
+                        ),
+                    );
+                }
+                self.last_step_status = fmi2Status::fmi2OK;
+                Ok(fmi2Status::fmi2OK)
+            }
+            Err(reason) => {
+                self.data.mode = Mode::StepFailed;
+                self.data.last_successful_time = t;
+                self.last_step_status = fmi2Status::fmi2Discard;
+                self.log(
+                    fmi2Status::fmi2Error,
+                    "logStatusError",
+                    &format!(
+                        "fmi2DoStep: step [{t}, {end}] discarded, the state stays at t = {t}: {reason}"
+                    ),
+                );
+                Ok(fmi2Status::fmi2Discard)
+            }
+        }
+    }
+
+    /// `fmi2SetTime`.
+    pub fn set_time(&mut self, t: f64) -> Outcome {
+        if !t.is_finite() {
+            return Err(format!("fmi2SetTime: time = {t} is not finite"));
+        }
+        self.data.time = t;
+        self.invalidate();
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    fn check_nx(&self, function: &str, nx: usize) -> Result<(), String> {
+        if nx != M::N_STATES {
+            return Err(format!(
+                "{function}: nx = {nx}, but the model has {} continuous states",
+                M::N_STATES
+            ));
+        }
+        Ok(())
+    }
+
+    /// `fmi2SetContinuousStates`.
+    pub fn set_states(&mut self, x: &[f64]) -> Outcome {
+        self.check_nx("fmi2SetContinuousStates", x.len())?;
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return Err(format!(
+                "fmi2SetContinuousStates: {} = {} is not finite",
+                self.vars[M::STATE_VRS[i] as usize].name,
+                x[i]
+            ));
+        }
+        self.data.model.set_states(x);
+        self.invalidate();
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetContinuousStates`.
+    pub fn get_states(&self, x: &mut [f64]) -> Outcome {
+        self.check_nx("fmi2GetContinuousStates", x.len())?;
+        self.data.model.get_states(x);
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetNominalsOfContinuousStates`.
+    pub fn get_nominals(&self, x: &mut [f64]) -> Outcome {
+        self.check_nx("fmi2GetNominalsOfContinuousStates", x.len())?;
+        for (xi, &vr) in x.iter_mut().zip(M::STATE_VRS) {
+            *xi = self.vars[vr as usize].nominal_or_one();
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetDerivatives`.
+    pub fn get_derivatives(&self, dx: &mut [f64]) -> Outcome {
+        self.check_nx("fmi2GetDerivatives", dx.len())?;
+        self.data.model.derivatives(self.data.time, dx);
+        if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
+            return Err(format!(
+                "fmi2GetDerivatives: der({}) = {} at t = {}",
+                self.vars[M::STATE_VRS[i] as usize].name,
+                dx[i],
+                self.data.time
+            ));
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// The model's Jacobian at the current point, analytic when the model has one.
+    pub fn jacobian(&self) -> Jacobian {
+        let (rows, cols) = solver::jacobian_shape::<M>();
+        let mut jac = Jacobian::zeros(rows, cols);
+        let mut model = self.data.model.clone();
+        model.calculate(self.data.time);
+        if model.jacobian(self.data.time, &mut jac) {
+            jac
+        } else {
+            jacobian_fd(&model, self.data.time)
+        }
+    }
+
+    /// `fmi2GetDirectionalDerivative`: `dv_unknown = J[unknown, known] * dv_known`.
+    pub fn directional_derivative(
+        &self,
+        unknown: &[u32],
+        known: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Outcome {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        let n = M::N_STATES;
+        let inputs = real_inputs::<M>();
+        let outputs = real_outputs::<M>();
+        let mut rows = Vec::with_capacity(unknown.len());
+        for &vr in unknown {
+            let v = self.variable(F, vr)?;
+            let row = if let Some(s) = v.derivative_of {
+                self.vars[s as usize].state_index
+            } else {
+                outputs.iter().position(|&o| o == vr).map(|i| n + i)
+            };
+            rows.push(row.ok_or_else(|| {
+                format!("{F}: unknown {} (value reference {vr}) is neither a derivative nor a Real output", v.name)
+            })?);
+        }
+        let mut cols = Vec::with_capacity(known.len());
+        for &vr in known {
+            let v = self.variable(F, vr)?;
+            let col = v
+                .state_index
+                .or_else(|| inputs.iter().position(|&i| i == vr).map(|i| n + i));
+            cols.push(col.ok_or_else(|| {
+                format!("{F}: known {} (value reference {vr}) is neither a state nor a Real input", v.name)
+            })?);
+        }
+        if let Some(bad) = dv_known.iter().find(|v| !v.is_finite()) {
+            return Err(format!("{F}: seed value {bad} is not finite"));
+        }
+        let jac = self.jacobian();
+        for (out, &row) in dv_unknown.iter_mut().zip(&rows) {
+            *out = cols
+                .iter()
+                .zip(dv_known)
+                .map(|(&col, dv)| jac.get(row, col) * dv)
+                .sum();
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+}

@@ -1,0 +1,341 @@
+//! The model core: a model is variables + parameters + continuous states + derivatives + outputs.
+//!
+//! Nothing here knows about FMI. A model author writes a struct whose fields are the variables,
+//! declares each one once with `#[var(...)]` (read by [`exosim_derive::ModelInterface`], which
+//! implements [`ModelInterface`]), and implements the physics in [`Model`]. The FMI adapter in
+//! [`crate::fmi2`], the packer in [`crate::pack`] and the documentation tables all read the same
+//! declaration.
+
+pub mod solver;
+pub mod units;
+
+use serde::{de::DeserializeOwned, Serialize};
+
+/// FMI-independent causality of a variable (the FMI 2.0 vocabulary, which every tool knows).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    /// Set by the user before the simulation (fixed) or between steps (tunable).
+    Parameter,
+    /// Computed from parameters during initialization.
+    CalculatedParameter,
+    /// Set by the environment at every communication point.
+    Input,
+    /// Read by the environment.
+    Output,
+    /// Internal value, readable for diagnosis (states, derivatives, intermediate values).
+    Local,
+}
+
+/// How a variable changes in time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    /// Never changes.
+    Constant,
+    /// Fixed after initialization.
+    Fixed,
+    /// Changes only at event instants (between communication steps) by the user.
+    Tunable,
+    /// Changes only at events.
+    Discrete,
+    /// Changes continuously (Real only).
+    Continuous,
+}
+
+/// How a variable's initial value is found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    /// The start value is the initial value.
+    Exact,
+    /// The start value is a guess that initialization may change.
+    Approx,
+    /// Computed during initialization; no start value.
+    Calculated,
+}
+
+/// Value type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VariableType {
+    /// `f64`
+    Real,
+    /// `i32`
+    Integer,
+    /// `bool`
+    Boolean,
+}
+
+/// The one declaration of a model variable. Value references are indices into
+/// [`ModelInterface::VARIABLES`].
+#[derive(Clone, Copy, Debug)]
+pub struct Variable {
+    /// Name as users see it (structured FMI names, e.g. `der(x_i)`).
+    pub name: &'static str,
+    /// Value reference: the position of the variable in [`ModelInterface::VARIABLES`].
+    pub value_reference: u32,
+    /// Value type.
+    pub kind: VariableType,
+    /// Causality.
+    pub causality: Causality,
+    /// Variability.
+    pub variability: Variability,
+    /// Initial kind; `None` means the FMI default for the causality/variability pair.
+    pub initial: Option<Initial>,
+    /// SI unit (a name from [`units::UNITS`]).
+    pub unit: Option<&'static str>,
+    /// Unit tools should show by default (a display unit of `unit`).
+    pub display_unit: Option<&'static str>,
+    /// Start value (Integer and Boolean stored as f64: 0/1 for Boolean).
+    pub start: Option<f64>,
+    /// Smallest allowed value (in `unit`).
+    pub min: Option<f64>,
+    /// Largest allowed value (in `unit`).
+    pub max: Option<f64>,
+    /// Typical magnitude; scales solver tolerances and finite-difference increments.
+    pub nominal: Option<f64>,
+    /// One line for users.
+    pub description: &'static str,
+    /// Index of this variable among the continuous states, if it is one.
+    pub state_index: Option<usize>,
+    /// Value reference of the state whose time derivative this variable is.
+    pub derivative_of: Option<u32>,
+    /// For outputs: names of the inputs and states it depends on (`None`: on all of them).
+    pub depends_on: Option<&'static [&'static str]>,
+}
+
+impl Variable {
+    /// The initial kind that applies (explicit or the FMI 2.0 default).
+    pub fn effective_initial(&self) -> Option<Initial> {
+        if self.initial.is_some() {
+            return self.initial;
+        }
+        match (self.causality, self.variability) {
+            (_, Variability::Constant) => Some(Initial::Exact),
+            (Causality::Parameter, _) => Some(Initial::Exact),
+            (Causality::CalculatedParameter, _) => Some(Initial::Calculated),
+            (Causality::Input, _) => None,
+            (Causality::Output | Causality::Local, _) => Some(Initial::Calculated),
+        }
+    }
+
+    /// Nominal magnitude, 1 when none is declared.
+    pub fn nominal_or_one(&self) -> f64 {
+        self.nominal.unwrap_or(1.0).abs().max(f64::MIN_POSITIVE)
+    }
+
+    /// Checks a new value against the declared range; the error names variable, value and range.
+    pub fn check_range(&self, value: f64) -> Result<(), String> {
+        if !value.is_finite() {
+            return Err(format!(
+                "{} = {value} is not a finite number{}",
+                self.name,
+                self.range_text()
+            ));
+        }
+        let below = self.min.is_some_and(|m| value < m);
+        let above = self.max.is_some_and(|m| value > m);
+        if below || above {
+            return Err(format!(
+                "{} = {value} is outside its allowed range{}",
+                self.name,
+                self.range_text()
+            ));
+        }
+        Ok(())
+    }
+
+    fn range_text(&self) -> String {
+        let unit = self.unit.map(|u| format!(" {u}")).unwrap_or_default();
+        match (self.min, self.max) {
+            (Some(a), Some(b)) => format!(" [{a}, {b}]{unit}"),
+            (Some(a), None) => format!(" [{a}, inf){unit}"),
+            (None, Some(b)) => format!(" (-inf, {b}]{unit}"),
+            (None, None) => String::new(),
+        }
+    }
+}
+
+/// Model-wide facts the packer writes into the FMU.
+#[derive(Clone, Copy, Debug)]
+pub struct ModelInfo {
+    /// Model name and FMU model identifier (file name of the shared library).
+    pub name: &'static str,
+    /// One paragraph for users.
+    pub description: &'static str,
+    /// Equations in short, shown in the FMU's documentation (plain text, one per line).
+    pub equations: &'static [&'static str],
+    /// Default experiment: start, stop, step size [s].
+    pub default_experiment: (f64, f64, f64),
+}
+
+/// The part of a model that is derived from its variable declarations.
+///
+/// Implemented by `#[derive(ModelInterface)]`; write it by hand only for tests.
+pub trait ModelInterface {
+    /// Every variable, in value-reference order: first the declared fields, then one derivative
+    /// variable `der(<state>)` per continuous state.
+    const VARIABLES: &'static [Variable];
+    /// Number of continuous states.
+    const N_STATES: usize;
+    /// Value references of the continuous states, in state order.
+    const STATE_VRS: &'static [u32];
+    /// Reads a Real field; `None` for a value reference that is not a Real field.
+    fn get_real(&self, vr: u32) -> Option<f64>;
+    /// Writes a Real field; `false` for a value reference that is not a Real field.
+    fn set_real(&mut self, vr: u32, value: f64) -> bool;
+    /// Reads an Integer field.
+    fn get_integer(&self, vr: u32) -> Option<i32>;
+    /// Writes an Integer field.
+    fn set_integer(&mut self, vr: u32, value: i32) -> bool;
+    /// Reads a Boolean field.
+    fn get_boolean(&self, vr: u32) -> Option<bool>;
+    /// Writes a Boolean field.
+    fn set_boolean(&mut self, vr: u32, value: bool) -> bool;
+    /// Copies the continuous states into `x` (length [`Self::N_STATES`]).
+    fn get_states(&self, x: &mut [f64]);
+    /// Sets the continuous states from `x`.
+    fn set_states(&mut self, x: &[f64]);
+}
+
+/// A dense Jacobian of the model's derivatives and outputs, row-major.
+///
+/// Rows: the derivatives of the states (state order), then the Real outputs (declaration order).
+/// Columns: the states (state order), then the Real inputs (declaration order).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Jacobian {
+    /// Number of rows = states + Real outputs.
+    pub rows: usize,
+    /// Number of columns = states + Real inputs.
+    pub cols: usize,
+    /// Row-major entries.
+    pub data: Vec<f64>,
+}
+
+impl Jacobian {
+    /// A zero Jacobian of the given shape.
+    pub fn zeros(rows: usize, cols: usize) -> Self {
+        Self {
+            rows,
+            cols,
+            data: vec![0.0; rows * cols],
+        }
+    }
+
+    /// Entry (row, col).
+    pub fn get(&self, row: usize, col: usize) -> f64 {
+        self.data[row * self.cols + col]
+    }
+
+    /// Sets entry (row, col).
+    pub fn set(&mut self, row: usize, col: usize, value: f64) {
+        self.data[row * self.cols + col] = value;
+    }
+}
+
+/// The physics of a model. The author implements this next to the derived [`ModelInterface`].
+///
+/// The adapter guarantees the order: parameters and start values are set, then
+/// [`Model::initialize`] runs once (at the end of initialization), then [`Model::derivatives`]
+/// and [`Model::calculate`] are called as often as needed, always after any change of time,
+/// states or inputs.
+pub trait Model:
+    ModelInterface + Default + Clone + Serialize + DeserializeOwned + Send + 'static
+{
+    /// Name, description, equations and default experiment.
+    const INFO: ModelInfo;
+
+    /// Checks parameters that depend on each other (single-variable ranges are checked from the
+    /// declaration already). The error text names the parameter, its value and what is allowed.
+    fn validate(&self) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Called after a variable was set by the user (value reference of the variable).
+    fn on_set(&mut self, _vr: u32) {}
+
+    /// Computes the initial states (and calculated parameters) from parameters and inputs at
+    /// the start time.
+    fn initialize(&mut self, _time: f64) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Time derivatives of the continuous states at the current time, states and inputs.
+    fn derivatives(&self, time: f64, dx: &mut [f64]);
+
+    /// Updates outputs and local variables from the current time, states and inputs.
+    fn calculate(&mut self, time: f64);
+
+    /// Analytic Jacobian (see [`Jacobian`] for the layout); returns `false` when the model has
+    /// none, in which case finite differences are used.
+    fn jacobian(&self, _time: f64, _jac: &mut Jacobian) -> bool {
+        false
+    }
+}
+
+/// Indices of the Real inputs and Real outputs of a model (the columns and rows of [`Jacobian`]).
+pub fn real_inputs<M: ModelInterface>() -> Vec<u32> {
+    M::VARIABLES
+        .iter()
+        .filter(|v| v.kind == VariableType::Real && v.causality == Causality::Input)
+        .map(|v| v.value_reference)
+        .collect()
+}
+
+/// Value references of the Real outputs, in declaration order.
+pub fn real_outputs<M: ModelInterface>() -> Vec<u32> {
+    M::VARIABLES
+        .iter()
+        .filter(|v| v.kind == VariableType::Real && v.causality == Causality::Output)
+        .map(|v| v.value_reference)
+        .collect()
+}
+
+/// Jacobian by forward finite differences, increment `sqrt(eps) * max(|x|, nominal)`.
+pub fn jacobian_fd<M: Model>(model: &M, time: f64) -> Jacobian {
+    let inputs = real_inputs::<M>();
+    let outputs = real_outputs::<M>();
+    let n = M::N_STATES;
+    let mut jac = Jacobian::zeros(n + outputs.len(), n + inputs.len());
+    let eval = |m: &mut M, row: &mut Vec<f64>| {
+        row.resize(n + outputs.len(), 0.0);
+        m.derivatives(time, &mut row[..n]);
+        m.calculate(time);
+        for (i, &vr) in outputs.iter().enumerate() {
+            row[n + i] = m.get_real(vr).unwrap_or(0.0);
+        }
+    };
+    let mut base = model.clone();
+    let mut f0 = Vec::new();
+    eval(&mut base, &mut f0);
+    let mut x = vec![0.0; n];
+    model.get_states(&mut x);
+    let mut f1 = Vec::new();
+    for col in 0..n + inputs.len() {
+        let mut m = model.clone();
+        let (value, nominal) = if col < n {
+            (x[col], M::VARIABLES[M::STATE_VRS[col] as usize].nominal_or_one())
+        } else {
+            let vr = inputs[col - n];
+            (
+                m.get_real(vr).unwrap_or(0.0),
+                M::VARIABLES[vr as usize].nominal_or_one(),
+            )
+        };
+        let dv = f64::EPSILON.sqrt() * value.abs().max(nominal);
+        if col < n {
+            let mut xp = x.clone();
+            xp[col] += dv;
+            m.set_states(&xp);
+        } else {
+            m.set_real(inputs[col - n], value + dv);
+        }
+        eval(&mut m, &mut f1);
+        for row in 0..jac.rows {
+            jac.set(row, col, (f1[row] - f0[row]) / dv);
+        }
+    }
+    jac
+}
+
+/// Looks a variable up by name.
+pub fn variable_by_name<M: ModelInterface>(name: &str) -> Option<&'static Variable> {
+    M::VARIABLES.iter().find(|v| v.name == name)
+}

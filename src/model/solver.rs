@@ -1,0 +1,159 @@
+//! Error-controlled stiff integration of a model over one communication step.
+//!
+//! Method: diffsol's ESDIRK34 (L-stable, stiffly accurate, embedded 3rd/4th order error estimate)
+//! on nalgebra dense matrices with LU, started afresh at every communication point. Why:
+//! - the hydraulic models have eigenvalues near -1e4 1/s, so the method must be L-stable; an
+//!   explicit method would need steps below 0.1 ms whatever the accuracy asks;
+//! - the inputs of a co-simulation step jump at every communication point, so multistep history
+//!   (BDF) is stale there; a one-step method restarted per step loses nothing, and measured on this
+//!   machine kind it was the fastest of diffsol's schemes for this use (about 9 us per 1 ms step of a
+//!   two-state stiff problem, against 10 us for restarted BDF and 14-15 us for a kept solver);
+//! - restarting makes the FMU state exactly the model state plus the suggested first step size, so
+//!   `fmi2GetFMUstate`/`fmi2SetFMUstate` restore the continuation bit for bit.
+//!
+//! The Jacobian-vector product the Newton iteration needs comes from the model's analytic
+//! Jacobian when it has one, else from a directional finite difference.
+
+use std::cell::RefCell;
+
+use diffsol::{
+    NalgebraLU, NalgebraMat, OdeBuilder, OdeSolverMethod, OdeSolverStopReason,
+    Vector,
+};
+
+use super::{Jacobian, Model};
+
+/// What one call of [`integrate`] did.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepReport {
+    /// Accepted internal steps.
+    pub steps: usize,
+    /// Rejected internal steps (error test or Newton failures).
+    pub rejected: usize,
+    /// Size of the last accepted internal step [s]: a good first step for the next call.
+    pub last_step: f64,
+}
+
+/// Largest number of internal steps one communication step may take.
+pub const MAX_INTERNAL_STEPS: usize = 200_000;
+
+/// Integrates the model's continuous states from `t0` to `t1` with inputs held at their current
+/// values, to relative tolerance `rtol` (absolute tolerance `rtol * nominal` per state).
+///
+/// `first_step` is the suggested first internal step (0: let the method choose from `t1 - t0`).
+/// On success the model holds the states at `t1`; on failure it is unchanged and the error says why.
+pub fn integrate<M: Model>(
+    model: &mut M,
+    t0: f64,
+    t1: f64,
+    rtol: f64,
+    first_step: f64,
+) -> Result<StepReport, String> {
+    let n = M::N_STATES;
+    if n == 0 || t1 <= t0 {
+        return Ok(StepReport::default());
+    }
+    let mut x0 = vec![0.0; n];
+    model.get_states(&mut x0);
+    let atol: Vec<f64> = M::STATE_VRS
+        .iter()
+        .map(|&vr| rtol * M::VARIABLES[vr as usize].nominal_or_one())
+        .collect();
+    let h = t1 - t0;
+    let h0 = if first_step > 0.0 {
+        first_step.min(h)
+    } else {
+        (h * 1e-2).max(1e-12)
+    };
+
+    let (rows, cols) = jacobian_shape::<M>();
+    let mut probe = Jacobian::zeros(rows, cols);
+    let analytic = model.jacobian(t0, &mut probe);
+    let work = RefCell::new((model.clone(), probe, vec![0.0; n]));
+
+    let rhs = |x: &[f64], _p: &[f64], t: f64, y: &mut [f64]| {
+        let mut w = work.borrow_mut();
+        w.0.set_states(x);
+        w.0.derivatives(t, y);
+    };
+    let jac_v = |x: &[f64], _p: &[f64], t: f64, v: &[f64], y: &mut [f64]| {
+        let mut guard = work.borrow_mut();
+        let (m, jac, f0) = &mut *guard;
+        m.set_states(x);
+        if analytic && m.jacobian(t, jac) {
+            for (i, yi) in y.iter_mut().enumerate() {
+                *yi = (0..n).map(|j| jac.get(i, j) * v[j]).sum();
+            }
+            return;
+        }
+        let vnorm = v.iter().map(|a| a * a).sum::<f64>().sqrt();
+        if vnorm == 0.0 {
+            y.fill(0.0);
+            return;
+        }
+        let xnorm = x.iter().map(|a| a * a).sum::<f64>().sqrt();
+        let eps = f64::EPSILON.sqrt() * (1.0 + xnorm) / vnorm;
+        m.derivatives(t, f0);
+        let xp: Vec<f64> = x.iter().zip(v).map(|(a, b)| a + eps * b).collect();
+        m.set_states(&xp);
+        m.derivatives(t, y);
+        for (yi, fi) in y.iter_mut().zip(f0.iter()) {
+            *yi = (*yi - fi) / eps;
+        }
+    };
+    let x_init = x0.clone();
+    let problem = OdeBuilder::<NalgebraMat<f64>>::new()
+        .t0(t0)
+        .h0(h0)
+        .rtol(rtol)
+        .atol(atol)
+        .rhs_implicit(rhs, jac_v)
+        .init(move |_p, _t, y| y.copy_from_slice(&x_init), n)
+        .build()
+        .map_err(|e| format!("cannot set up the integrator: {e}"))?;
+    let mut solver = problem
+        .esdirk34::<NalgebraLU<f64>>()
+        .map_err(|e| format!("cannot start the integrator at t = {t0}: {e}"))?;
+    solver.config_mut().maximum_number_timesteps = MAX_INTERNAL_STEPS;
+    solver
+        .set_stop_time(t1)
+        .map_err(|e| format!("cannot set the stop time {t1}: {e}"))?;
+    let mut last_t = t0;
+    let mut last_step = h0;
+    loop {
+        match solver.step() {
+            Ok(OdeSolverStopReason::TstopReached) => break,
+            Ok(_) => {
+                let t = solver.state().t;
+                last_step = t - last_t;
+                last_t = t;
+            }
+            Err(e) => {
+                return Err(format!(
+                    "the integrator failed between t = {last_t} and t = {t1}: {e}"
+                ))
+            }
+        }
+    }
+    let y: Vec<f64> = solver.state().y.clone_as_vec();
+    if y.iter().any(|v| !v.is_finite()) {
+        return Err(format!("the states became non-finite at t = {t1}: {y:?}"));
+    }
+    let stats = solver.get_statistics();
+    let report = StepReport {
+        steps: stats.number_of_steps,
+        rejected: stats.number_of_error_test_failures + stats.number_of_nonlinear_solver_fails,
+        last_step,
+    };
+    drop(solver);
+    model.set_states(&y);
+    Ok(report)
+}
+
+/// Rows and columns of a model's [`Jacobian`].
+pub fn jacobian_shape<M: Model>() -> (usize, usize) {
+    (
+        M::N_STATES + super::real_outputs::<M>().len(),
+        M::N_STATES + super::real_inputs::<M>().len(),
+    )
+}
