@@ -11,6 +11,7 @@
 extern crate self as exosim;
 
 pub mod fmi2;
+pub mod import;
 pub mod model;
 pub mod pack;
 

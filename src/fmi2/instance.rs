@@ -12,6 +12,12 @@ use crate::model::{
     Variability, Variable, VariableType,
 };
 
+/// The integrator's local error control runs this much tighter than the requested relative
+/// tolerance, so that the global error (accumulated over steps, and amplified into outputs such
+/// as a filtered derivative) stays within it. Measured on the PID derivative-kick case (x_d of
+/// 1 - exp(-100 t) over 0.05 s): diffsol ESDIRK34 ends 10-25 times its local tolerance off.
+pub const INTERNAL_TOLERANCE_FACTOR: f64 = 1e-3;
+
 /// States of the FMI 2.0 state machine (one bit each, so a function's allowed set is a mask).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Mode {
@@ -134,7 +140,6 @@ pub struct Instance<M: Model> {
     pub co_simulation: bool,
     logger: fmi2CallbackLogger,
     environment: fmi2ComponentEnvironment,
-    logging_on: bool,
     categories: Vec<bool>,
     /// Every variable of the FMU (the model's and the adapter's).
     pub vars: Vec<Variable>,
@@ -168,8 +173,7 @@ impl<M: Model> Instance<M> {
             co_simulation,
             logger,
             environment,
-            logging_on,
-            categories: vec![true; LOG_CATEGORIES.len()],
+            categories: vec![logging_on; LOG_CATEGORIES.len()],
             vars: variables::<M>(),
             data: Snapshot::fresh(),
             outputs_valid: false,
@@ -179,7 +183,8 @@ impl<M: Model> Instance<M> {
     }
 
     /// Sends a message to the host's logger. Errors and fatal errors are always sent; other
-    /// categories only when logging is on and the category enabled.
+    /// categories only when enabled (all by `loggingOn` at instantiation, or one by one with
+    /// `fmi2SetDebugLogging`, which sets the listed categories, or all when none is listed).
     pub fn log(&self, status: fmi2Status, category: &str, message: &str) {
         let always = matches!(status, fmi2Status::fmi2Error | fmi2Status::fmi2Fatal);
         if !always && !self.category_enabled(category) {
@@ -203,11 +208,10 @@ impl<M: Model> Instance<M> {
 
     /// Whether messages of `category` are currently sent.
     pub fn category_enabled(&self, category: &str) -> bool {
-        self.logging_on
-            && LOG_CATEGORIES
-                .iter()
-                .position(|(c, _)| *c == category)
-                .is_none_or(|i| self.categories[i])
+        LOG_CATEGORIES
+            .iter()
+            .position(|(c, _)| *c == category)
+            .is_some_and(|i| self.categories[i])
     }
 
     /// `fmi2SetDebugLogging`.
@@ -226,9 +230,8 @@ impl<M: Model> Instance<M> {
                 }
             }
         }
-        self.logging_on = on;
         if wanted.is_empty() {
-            self.categories.fill(true);
+            self.categories.fill(on);
         } else {
             for i in wanted {
                 self.categories[i] = on;
@@ -545,13 +548,11 @@ impl<M: Model> Instance<M> {
             }
         }
         let rtol = self.effective_tolerance();
-        // Internal error control is set tighter than the requested tolerance so that the
-        // global error over many steps stays within it.
         match solver::integrate(
             &mut self.data.model,
             t,
             end,
-            rtol * 0.1,
+            rtol * INTERNAL_TOLERANCE_FACTOR,
             self.data.next_first_step,
         ) {
             Ok(report) => {

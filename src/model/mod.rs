@@ -125,8 +125,9 @@ impl Variable {
     pub fn check_range(&self, value: f64) -> Result<(), String> {
         if !value.is_finite() {
             return Err(format!(
-                "{} = {value} is not a finite number{}",
+                "{} = {} is not a finite number{}",
                 self.name,
+                fmt_num(value),
                 self.range_text()
             ));
         }
@@ -134,8 +135,9 @@ impl Variable {
         let above = self.max.is_some_and(|m| value > m);
         if below || above {
             return Err(format!(
-                "{} = {value} is outside its allowed range{}",
+                "{} = {} is outside its allowed range{}",
                 self.name,
+                fmt_num(value),
                 self.range_text()
             ));
         }
@@ -144,12 +146,29 @@ impl Variable {
 
     fn range_text(&self) -> String {
         let unit = self.unit.map(|u| format!(" {u}")).unwrap_or_default();
-        match (self.min, self.max) {
-            (Some(a), Some(b)) => format!(" [{a}, {b}]{unit}"),
-            (Some(a), None) => format!(" [{a}, inf){unit}"),
-            (None, Some(b)) => format!(" (-inf, {b}]{unit}"),
-            (None, None) => String::new(),
+        match self.range() {
+            Some(r) => format!(" {r}{unit}"),
+            None => String::new(),
         }
+    }
+
+    /// The allowed range as text, e.g. `[0, inf)`; `None` when unbounded.
+    pub fn range(&self) -> Option<String> {
+        match (self.min, self.max) {
+            (Some(a), Some(b)) => Some(format!("[{}, {}]", fmt_num(a), fmt_num(b))),
+            (Some(a), None) => Some(format!("[{}, inf)", fmt_num(a))),
+            (None, Some(b)) => Some(format!("(-inf, {}]", fmt_num(b))),
+            (None, None) => None,
+        }
+    }
+}
+
+/// Formats a number the short way users read it: `4`, `0.5`, `1e-12`, `NaN`, `inf`.
+pub fn fmt_num(x: f64) -> String {
+    if x.fract() == 0.0 && x.abs() < 1e15 {
+        format!("{}", x as i64)
+    } else {
+        format!("{x:?}")
     }
 }
 

@@ -17,8 +17,8 @@
 use std::cell::RefCell;
 
 use diffsol::{
-    NalgebraLU, NalgebraMat, OdeBuilder, OdeSolverMethod, OdeSolverStopReason,
-    Vector,
+    NalgebraLU, NalgebraMat, NalgebraVec, OdeBuilder, OdeEquations, OdeSolverConfig,
+    OdeSolverMethod, OdeSolverStopReason, Vector,
 };
 
 use super::{Jacobian, Model};
@@ -37,12 +37,36 @@ pub struct StepReport {
 /// Largest number of internal steps one communication step may take.
 pub const MAX_INTERNAL_STEPS: usize = 200_000;
 
+/// diffsol's stiff one-step and multistep schemes (for comparison in tests and benchmarks; the
+/// adapter uses [`Method::Esdirk34`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// ESDIRK34: 4 stages, order 3 with an embedded order-4 estimate, L-stable.
+    Esdirk34,
+    /// TR-BDF2: order 2, L-stable.
+    TrBdf2,
+    /// Variable-order BDF (NDF) 1-5.
+    Bdf,
+}
+
 /// Integrates the model's continuous states from `t0` to `t1` with inputs held at their current
 /// values, to relative tolerance `rtol` (absolute tolerance `rtol * nominal` per state).
 ///
 /// `first_step` is the suggested first internal step (0: let the method choose from `t1 - t0`).
 /// On success the model holds the states at `t1`; on failure it is unchanged and the error says why.
 pub fn integrate<M: Model>(
+    model: &mut M,
+    t0: f64,
+    t1: f64,
+    rtol: f64,
+    first_step: f64,
+) -> Result<StepReport, String> {
+    integrate_with(Method::Esdirk34, model, t0, t1, rtol, first_step)
+}
+
+/// [`integrate`] with a chosen method.
+pub fn integrate_with<M: Model>(
+    method: Method,
     model: &mut M,
     t0: f64,
     t1: f64,
@@ -111,10 +135,36 @@ pub fn integrate<M: Model>(
         .init(move |_p, _t, y| y.copy_from_slice(&x_init), n)
         .build()
         .map_err(|e| format!("cannot set up the integrator: {e}"))?;
-    let mut solver = problem
-        .esdirk34::<NalgebraLU<f64>>()
-        .map_err(|e| format!("cannot start the integrator at t = {t0}: {e}"))?;
-    solver.config_mut().maximum_number_timesteps = MAX_INTERNAL_STEPS;
+    let (y, report) = match method {
+        Method::Esdirk34 => {
+            let solver = problem
+                .esdirk34::<NalgebraLU<f64>>()
+                .map_err(|e| format!("cannot start the integrator at t = {t0}: {e}"))?;
+            run(solver, t0, t1, h0)?
+        }
+        Method::TrBdf2 => {
+            let solver = problem
+                .tr_bdf2::<NalgebraLU<f64>>()
+                .map_err(|e| format!("cannot start the integrator at t = {t0}: {e}"))?;
+            run(solver, t0, t1, h0)?
+        }
+        Method::Bdf => {
+            let solver = problem
+                .bdf::<NalgebraLU<f64>>()
+                .map_err(|e| format!("cannot start the integrator at t = {t0}: {e}"))?;
+            run(solver, t0, t1, h0)?
+        }
+    };
+    model.set_states(&y);
+    Ok(report)
+}
+
+fn run<'a, Eqn, S>(mut solver: S, t0: f64, t1: f64, h0: f64) -> Result<(Vec<f64>, StepReport), String>
+where
+    Eqn: OdeEquations<T = f64, V = NalgebraVec<f64>> + 'a,
+    S: OdeSolverMethod<'a, Eqn>,
+{
+    *solver.config_mut().as_base_mut().maximum_number_timesteps = MAX_INTERNAL_STEPS;
     solver
         .set_stop_time(t1)
         .map_err(|e| format!("cannot set the stop time {t1}: {e}"))?;
@@ -145,9 +195,7 @@ pub fn integrate<M: Model>(
         rejected: stats.number_of_error_test_failures + stats.number_of_nonlinear_solver_fails,
         last_step,
     };
-    drop(solver);
-    model.set_states(&y);
-    Ok(report)
+    Ok((y, report))
 }
 
 /// Rows and columns of a model's [`Jacobian`].

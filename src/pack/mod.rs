@@ -42,7 +42,7 @@ impl FmuSpec {
 }
 
 fn num(v: f64) -> String {
-    format!("{v:?}")
+    crate::model::fmt_num(v)
 }
 
 fn causality_name(c: Causality) -> &'static str {
@@ -368,12 +368,7 @@ pub fn model_description<M: Model>() -> Result<String, String> {
 }
 
 fn range_text(v: &Variable) -> String {
-    match (v.min, v.max) {
-        (Some(a), Some(b)) => format!("[{a}, {b}]"),
-        (Some(a), None) => format!("[{a}, inf)"),
-        (None, Some(b)) => format!("(-inf, {b}]"),
-        (None, None) => String::new(),
-    }
+    v.range().unwrap_or_default()
 }
 
 fn start_text(v: &Variable) -> String {

@@ -1,0 +1,118 @@
+//! An in-process FMU for tests: the generic adapter functions of `exosim::fmi2::export` called
+//! through their C signatures, exactly as the exported `fmi2*` symbols call them.
+#![allow(dead_code)]
+
+use std::ffi::CString;
+
+use exosim::fmi2::abi::*;
+use exosim::fmi2::export as x;
+use exosim::fmi2::{guid, variables};
+use exosim::import::logger::{LogRecord, LogSink};
+use exosim::model::Model;
+
+pub struct Fmu<M: Model> {
+    pub c: fmi2Component,
+    pub log: Box<LogSink>,
+    _m: std::marker::PhantomData<M>,
+}
+
+pub fn vr<M: Model>(name: &str) -> u32 {
+    variables::<M>()
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .value_reference
+}
+
+impl<M: Model> Fmu<M> {
+    pub fn new(name: &str, co_simulation: bool) -> Self {
+        let log = LogSink::new(false);
+        let callbacks = log.callbacks();
+        let name = CString::new(name).unwrap();
+        let g = CString::new(guid::<M>()).unwrap();
+        let c = unsafe {
+            x::instantiate::<M>(
+                name.as_ptr(),
+                co_simulation as i32,
+                g.as_ptr(),
+                std::ptr::null(),
+                &callbacks,
+                0,
+                0,
+            )
+        };
+        assert!(!c.is_null(), "instantiate failed: {:?}", log.take());
+        Self { c, log, _m: Default::default() }
+    }
+
+    /// Instantiate, setup (start 0, no stop time), parameters, initialize.
+    pub fn initialized(co_simulation: bool, params: &[(&str, f64)], ints: &[(&str, i32)]) -> Self {
+        let f = Self::new("test", co_simulation);
+        assert_eq!(f.setup(0.0, None), fmi2Status::fmi2OK);
+        assert_eq!(unsafe { x::enter_initialization_mode::<M>(f.c) }, fmi2Status::fmi2OK);
+        for (n, v) in params {
+            assert_eq!(f.set(n, *v), fmi2Status::fmi2OK, "{n}: {:?}", f.log.take());
+        }
+        for (n, v) in ints {
+            assert_eq!(f.set_int(n, *v), fmi2Status::fmi2OK, "{n}: {:?}", f.log.take());
+        }
+        assert_eq!(f.exit_init(), fmi2Status::fmi2OK, "{:?}", f.log.take());
+        f
+    }
+
+    pub fn setup(&self, start: f64, stop: Option<f64>) -> fmi2Status {
+        unsafe { x::setup_experiment::<M>(self.c, 0, 0.0, start, stop.is_some() as i32, stop.unwrap_or(0.0)) }
+    }
+
+    pub fn exit_init(&self) -> fmi2Status {
+        unsafe { x::exit_initialization_mode::<M>(self.c) }
+    }
+
+    pub fn set(&self, name: &str, value: f64) -> fmi2Status {
+        let r = vr::<M>(name);
+        unsafe { x::set_real::<M>(self.c, &r, 1, &value) }
+    }
+
+    pub fn set_int(&self, name: &str, value: i32) -> fmi2Status {
+        let r = vr::<M>(name);
+        unsafe { x::set_integer::<M>(self.c, &r, 1, &value) }
+    }
+
+    pub fn get(&self, name: &str) -> f64 {
+        let r = vr::<M>(name);
+        let mut v = f64::NAN;
+        let s = unsafe { x::get_real::<M>(self.c, &r, 1, &mut v) };
+        assert_eq!(s, fmi2Status::fmi2OK, "get {name}: {:?}", self.log.take());
+        v
+    }
+
+    pub fn step(&self, t: f64, h: f64) -> fmi2Status {
+        unsafe { x::do_step::<M>(self.c, t, h, 0) }
+    }
+
+    /// Steps from t0 with step h until t_end (n = round((t_end - t0)/h) steps); returns t.
+    pub fn run(&self, t0: f64, h: f64, t_end: f64) -> f64 {
+        let n = ((t_end - t0) / h).round() as usize;
+        let mut t = t0;
+        for _ in 0..n {
+            assert_eq!(self.step(t, h), fmi2Status::fmi2OK, "{:?}", self.log.take());
+            t += h;
+        }
+        t
+    }
+
+    pub fn messages(&self) -> Vec<LogRecord> {
+        self.log.take()
+    }
+
+    /// The text of the last message logged (panics when none was).
+    pub fn last_message(&self) -> String {
+        self.log.take().pop().map(|r| r.message).expect("a logged message")
+    }
+}
+
+impl<M: Model> Drop for Fmu<M> {
+    fn drop(&mut self) {
+        unsafe { x::free_instance::<M>(self.c) }
+    }
+}
