@@ -8,7 +8,7 @@
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
-      <DisplayUnit name="ms" factor="1000.0"/>
+      <DisplayUnit name="ms" factor="1000"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -18,7 +18,7 @@
     <Category name="logCalls" description="Every FMI function call with its arguments"/>
     <Category name="logSolver" description="Internal integrator statistics of every co-simulation step"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="1.0" tolerance="1e-6" stepSize="0.001"/>
+  <DefaultExperiment startTime="0" stopTime="1" tolerance="1e-6" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="controllerType" valueReference="0" description="Type of controller: 1 = P, 2 = PI, 3 = PD, 4 = PID" causality="parameter" variability="fixed">
@@ -26,7 +26,7 @@
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="k" valueReference="1" description="Gain of controller, must be non-zero" causality="parameter" variability="fixed">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="Ti" valueReference="2" description="Time constant of the integrator" causality="parameter" variability="fixed">
@@ -34,23 +34,23 @@
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="Td" valueReference="3" description="Time constant of the derivative block" causality="parameter" variability="fixed">
-      <Real unit="s" start="0.1" min="0.0"/>
+      <Real unit="s" start="0.1" min="0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="yMax" valueReference="4" description="Upper limit of output" causality="parameter" variability="fixed">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="yMin" valueReference="5" description="Lower limit of output; -yMax when not set" causality="parameter" variability="fixed">
-      <Real unit="1" start="-1.0"/>
+      <Real unit="1" start="-1"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="wp" valueReference="6" description="Set-point weight for the proportional block (0..1)" causality="parameter" variability="fixed">
-      <Real unit="1" start="1.0" min="0.0"/>
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="wd" valueReference="7" description="Set-point weight for the derivative block (0..1)" causality="parameter" variability="fixed">
-      <Real unit="1" start="0.0" min="0.0"/>
+      <Real unit="1" start="0" min="0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="Ni" valueReference="8" description="Ni*Ti is the time constant of the anti-windup compensation" causality="parameter" variability="fixed">
@@ -58,7 +58,7 @@
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="Nd" valueReference="9" description="The higher Nd, the more ideal the derivative block" causality="parameter" variability="fixed">
-      <Real unit="1" start="10.0" min="1e-12"/>
+      <Real unit="1" start="10" min="1e-12"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="withFeedForward" valueReference="10" description="Use the feed-forward input u_ff" causality="parameter" variability="fixed">
@@ -66,7 +66,7 @@
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="kFF" valueReference="11" description="Gain of the feed-forward input" causality="parameter" variability="fixed">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" start="1"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="initType" valueReference="12" description="Initialization: 1 = NoInit, 2 = SteadyState, 3 = InitialState, 4 = InitialOutput" causality="parameter" variability="fixed">
@@ -74,27 +74,27 @@
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="xi_start" valueReference="13" description="Initial or guess value of the integrator state x_i" causality="parameter" variability="fixed">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="xd_start" valueReference="14" description="Initial or guess value of the derivative filter state x_d" causality="parameter" variability="fixed">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="y_start" valueReference="15" description="Initial value of the output (initType = InitialOutput)" causality="parameter" variability="fixed">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="u_s" valueReference="16" description="Connector of setpoint input signal" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="u_m" valueReference="17" description="Connector of measurement input signal" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="u_ff" valueReference="18" description="Optional connector of feed-forward input signal" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="y" valueReference="19" description="Connector of actuator output signal" causality="output" variability="continuous">

@@ -94,7 +94,7 @@ unsafe fn arr<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Strin
         return Ok(&[]);
     }
     if p.is_null() {
-        return Err(format!("{what} is a null pointer but {n} values were announced"));
+        return Err(format!("{what} is a null pointer but n = {n} values were announced"));
     }
     // SAFETY: the caller promises `n` readable values, as the FMI standard requires.
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
@@ -106,7 +106,7 @@ unsafe fn arr_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T],
         return Ok(&mut []);
     }
     if p.is_null() {
-        return Err(format!("{what} is a null pointer but {n} values were announced"));
+        return Err(format!("{what} is a null pointer but n = {n} values were announced"));
     }
     // SAFETY: as for `arr`, with writable memory.
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })

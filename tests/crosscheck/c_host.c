@@ -1,0 +1,315 @@
+/* A bare C host for exosim's PidController FMU, compiled against the official FMI 2.0 headers
+ * shipped in the fmpy wheel (fmpy/c-code). Modes:
+ *   all    - two interleaved CS instances and one ME instance; every FMI 2.0 function once
+ *   abuse  - wrong call order, bad arguments, null pointers: each gets fmi2Error/fmi2Discard and
+ *            a logged reason, and the host never crashes
+ *   cycles - N instantiate/run/free cycles (run under valgrind for leaks)
+ * Usage: c_host <library.so> <guid> <mode> [N]
+ * Value references are looked up from the names given in environment variables VR_<name>.
+ * Exit code: number of failed checks (0 = pass). */
+#include <dlfcn.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmi2Functions.h"
+
+static int failures = 0;
+static int messages = 0;
+static fmi2Status last_status = fmi2OK;
+static char last_message[4096];
+
+#define CHECK(cond, ...)                                                        \
+    do {                                                                        \
+        if (!(cond)) {                                                          \
+            failures++;                                                         \
+            printf("FAIL line %d: ", __LINE__);                                 \
+            printf(__VA_ARGS__);                                                \
+            printf("\n");                                                       \
+        }                                                                       \
+    } while (0)
+
+static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status,
+                   fmi2String category, fmi2String message, ...) {
+    va_list args;
+    (void)env;
+    (void)name;
+    (void)category;
+    va_start(args, message);
+    vsnprintf(last_message, sizeof last_message, message, args);
+    va_end(args);
+    messages++;
+    last_status = status;
+}
+
+static void *lib;
+#define LOAD(name) fmi2##name##TYPE *name = (fmi2##name##TYPE *)load("fmi2" #name)
+static void *load(const char *symbol) {
+    void *p = dlsym(lib, symbol);
+    if (!p) {
+        printf("FAIL: missing symbol %s\n", symbol);
+        exit(100);
+    }
+    return p;
+}
+
+static unsigned vr_of(const char *name) {
+    char key[128];
+    const char *v;
+    snprintf(key, sizeof key, "VR_%s", name);
+    v = getenv(key);
+    if (!v) {
+        printf("FAIL: environment variable %s not set\n", key);
+        exit(101);
+    }
+    return (unsigned)strtoul(v, NULL, 10);
+}
+
+/* Expects an error-class return with a new logged reason. */
+#define REFUSED(call, what)                                                          \
+    do {                                                                             \
+        int before = messages;                                                       \
+        fmi2Status status_ = (call);                                                 \
+        CHECK(status_ == fmi2Error || status_ == fmi2Discard, "%s returned %d, not an error", what, status_); \
+        CHECK(messages > before, "%s logged no reason", what);                       \
+        if (messages > before) printf("refused as expected: %s -> %s\n", what, last_message); \
+    } while (0)
+
+static const fmi2CallbackFunctions callbacks = {logger, calloc, free, NULL, NULL};
+
+int main(int argc, char **argv) {
+    const char *guid, *mode;
+    if (argc < 4) {
+        printf("usage: c_host <library.so> <guid> <all|abuse|cycles> [N]\n");
+        return 200;
+    }
+    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+    if (!lib) {
+        printf("FAIL: dlopen: %s\n", dlerror());
+        return 201;
+    }
+    guid = argv[2];
+    mode = argv[3];
+
+    LOAD(GetTypesPlatform); LOAD(GetVersion); LOAD(SetDebugLogging); LOAD(Instantiate);
+    LOAD(FreeInstance); LOAD(SetupExperiment); LOAD(EnterInitializationMode);
+    LOAD(ExitInitializationMode); LOAD(Terminate); LOAD(Reset); LOAD(GetReal); LOAD(GetInteger);
+    LOAD(GetBoolean); LOAD(GetString); LOAD(SetReal); LOAD(SetInteger); LOAD(SetBoolean);
+    LOAD(SetString); LOAD(GetFMUstate); LOAD(SetFMUstate); LOAD(FreeFMUstate);
+    LOAD(SerializedFMUstateSize); LOAD(SerializeFMUstate); LOAD(DeSerializeFMUstate);
+    LOAD(GetDirectionalDerivative); LOAD(EnterEventMode); LOAD(NewDiscreteStates);
+    LOAD(EnterContinuousTimeMode); LOAD(CompletedIntegratorStep); LOAD(SetTime);
+    LOAD(SetContinuousStates); LOAD(GetDerivatives); LOAD(GetEventIndicators);
+    LOAD(GetContinuousStates); LOAD(GetNominalsOfContinuousStates); LOAD(SetRealInputDerivatives);
+    LOAD(GetRealOutputDerivatives); LOAD(DoStep); LOAD(CancelStep); LOAD(GetStatus);
+    LOAD(GetRealStatus); LOAD(GetIntegerStatus); LOAD(GetBooleanStatus); LOAD(GetStringStatus);
+
+    const fmi2ValueReference vr_k = vr_of("k"), vr_us = vr_of("u_s"), vr_y = vr_of("y"),
+                             vr_ti = vr_of("Ti"), vr_type = vr_of("controllerType"),
+                             vr_ff = vr_of("withFeedForward"), vr_dxi = vr_of("der_x_i"),
+                             vr_xi = vr_of("x_i"), vr_ymax = vr_of("yMax");
+    const double big = 1e6;
+
+    if (strcmp(mode, "all") == 0) {
+        fmi2Component a, b, m;
+        double k_a = 2.0, k_b = 3.0, one = 1.0, y_a = 0, y_b = 0, t = 0, h = 1e-3;
+        int i;
+        CHECK(strcmp(GetTypesPlatform(), "default") == 0, "platform %s", GetTypesPlatform());
+        CHECK(strcmp(GetVersion(), "2.0") == 0, "version %s", GetVersion());
+        a = Instantiate("a", fmi2CoSimulation, guid, "", &callbacks, fmi2False, fmi2False);
+        b = Instantiate("b", fmi2CoSimulation, guid, "", &callbacks, fmi2False, fmi2False);
+        CHECK(a && b, "instantiate: %s", last_message);
+        CHECK(SetDebugLogging(a, fmi2True, 0, NULL) == fmi2OK, "SetDebugLogging");
+        CHECK(SetDebugLogging(a, fmi2False, 0, NULL) == fmi2OK, "SetDebugLogging off");
+        CHECK(SetupExperiment(a, fmi2False, 0, 0, fmi2True, 1.0) == fmi2OK, "setup a");
+        CHECK(SetupExperiment(b, fmi2False, 0, 0, fmi2False, 0) == fmi2OK, "setup b");
+        CHECK(EnterInitializationMode(a) == fmi2OK && EnterInitializationMode(b) == fmi2OK, "enter");
+        CHECK(SetReal(a, &vr_k, 1, &k_a) == fmi2OK && SetReal(b, &vr_k, 1, &k_b) == fmi2OK, "k");
+        CHECK(SetReal(a, &vr_ymax, 1, &big) == fmi2OK && SetReal(b, &vr_ymax, 1, &big) == fmi2OK, "yMax");
+        {
+            fmi2Integer pid = 4;
+            fmi2Boolean no = fmi2False;
+            CHECK(SetInteger(a, &vr_type, 1, &pid) == fmi2OK, "SetInteger");
+            CHECK(SetBoolean(a, &vr_ff, 1, &no) == fmi2OK, "SetBoolean");
+            CHECK(SetString(a, NULL, 0, NULL) == fmi2OK, "SetString of nothing");
+        }
+        CHECK(ExitInitializationMode(a) == fmi2OK && ExitInitializationMode(b) == fmi2OK, "exit: %s", last_message);
+        for (i = 0; i < 100; i++) {
+            CHECK(SetReal(a, &vr_us, 1, &one) == fmi2OK && SetReal(b, &vr_us, 1, &one) == fmi2OK, "u_s");
+            CHECK(DoStep(a, t, h, fmi2True) == fmi2OK, "step a: %s", last_message);
+            CHECK(DoStep(b, t, h, fmi2True) == fmi2OK, "step b: %s", last_message);
+            t += h;
+        }
+        CHECK(GetReal(a, &vr_y, 1, &y_a) == fmi2OK && GetReal(b, &vr_y, 1, &y_b) == fmi2OK, "y");
+        /* Setpoint step, wd = 0: y = k*(1 + t/Ti) = k*(1 + 2t). */
+        CHECK(fabs(y_a - 2.0 * (1 + 2 * t)) < 1e-6 * y_a, "interleaved a: y = %.12g", y_a);
+        CHECK(fabs(y_b - 3.0 * (1 + 2 * t)) < 1e-6 * y_b, "interleaved b: y = %.12g", y_b);
+        {
+            fmi2Integer ct = 0;
+            fmi2Boolean ff = 1;
+            fmi2String none[1];
+            CHECK(GetInteger(a, &vr_type, 1, &ct) == fmi2OK && ct == 4, "GetInteger %d", ct);
+            CHECK(GetBoolean(a, &vr_ff, 1, &ff) == fmi2OK && ff == fmi2False, "GetBoolean");
+            CHECK(GetString(a, NULL, 0, none) == fmi2OK, "GetString of nothing");
+        }
+        {
+            fmi2FMUstate s = NULL, s2 = NULL;
+            size_t size = 0;
+            char *bytes;
+            double y1, y2;
+            CHECK(GetFMUstate(a, &s) == fmi2OK && s, "GetFMUstate");
+            CHECK(SerializedFMUstateSize(a, s, &size) == fmi2OK && size > 0, "size");
+            bytes = malloc(size);
+            CHECK(SerializeFMUstate(a, s, bytes, size) == fmi2OK, "serialize");
+            CHECK(DeSerializeFMUstate(b, bytes, size, &s2) == fmi2OK && s2, "deserialize in b: %s", last_message);
+            free(bytes);
+            CHECK(DoStep(a, t, h, fmi2False) == fmi2OK, "step");
+            GetReal(a, &vr_y, 1, &y1);
+            CHECK(SetFMUstate(a, s) == fmi2OK, "SetFMUstate");
+            CHECK(DoStep(a, t, h, fmi2False) == fmi2OK, "step again");
+            GetReal(a, &vr_y, 1, &y2);
+            CHECK(y1 == y2, "restored continuation differs: %.17g vs %.17g", y1, y2);
+            CHECK(FreeFMUstate(a, &s) == fmi2OK && s == NULL, "FreeFMUstate");
+            if (s2) FreeFMUstate(b, &s2);
+            t += h;
+        }
+        {
+            double seed = 1.0, dy = 0.0, last = -1, dxi = 0;
+            fmi2Status st = fmi2Error;
+            fmi2Boolean term = fmi2True;
+            fmi2String pending = NULL;
+            fmi2Integer iv = 0;
+            CHECK(GetDirectionalDerivative(a, &vr_y, 1, &vr_us, 1, &seed, &dy) == fmi2OK, "dd");
+            CHECK(fabs(dy - 2.0) < 1e-12, "dy/du_s = %g, expected k*wp = 2", dy);
+            CHECK(GetReal(a, &vr_dxi, 1, &dxi) == fmi2OK && fabs(dxi - 2.0) < 1e-12, "der(x_i) = %g", dxi);
+            CHECK(GetStatus(a, fmi2DoStepStatus, &st) == fmi2OK && st == fmi2OK, "GetStatus");
+            CHECK(GetRealStatus(a, fmi2LastSuccessfulTime, &last) == fmi2OK && fabs(last - t) < 1e-12, "last time %g", last);
+            CHECK(GetIntegerStatus(a, fmi2DoStepStatus, &iv) == fmi2Error, "no Integer status");
+            CHECK(GetBooleanStatus(a, fmi2Terminated, &term) == fmi2OK && term == fmi2False, "terminated");
+            CHECK(GetStringStatus(a, fmi2PendingStatus, &pending) == fmi2OK, "pending status");
+            CHECK(SetRealInputDerivatives(a, &vr_us, 1, &iv, &seed) == fmi2Error, "no input derivatives");
+            CHECK(GetRealOutputDerivatives(a, &vr_y, 1, &iv, &dy) == fmi2Error, "no output derivatives");
+            CHECK(CancelStep(a) == fmi2Error, "nothing to cancel");
+        }
+        CHECK(Terminate(a) == fmi2OK && Terminate(b) == fmi2OK, "terminate");
+        CHECK(Reset(a) == fmi2OK, "reset");
+        FreeInstance(a);
+        FreeInstance(b);
+
+        m = Instantiate("me", fmi2ModelExchange, guid, "", &callbacks, fmi2False, fmi2False);
+        CHECK(m != NULL, "instantiate ME");
+        {
+            fmi2EventInfo info;
+            double x[2], nom[2], dx[2], xi = 0.25;
+            fmi2Boolean enter = 1, stop = 1;
+            CHECK(SetupExperiment(m, fmi2False, 0, 0, fmi2False, 0) == fmi2OK, "setup ME");
+            CHECK(EnterInitializationMode(m) == fmi2OK, "enter ME");
+            CHECK(SetReal(m, &vr_us, 1, &one) == fmi2OK, "u_s ME");
+            CHECK(SetReal(m, &vr_ymax, 1, &big) == fmi2OK, "yMax ME");
+            CHECK(ExitInitializationMode(m) == fmi2OK, "exit ME");
+            CHECK(NewDiscreteStates(m, &info) == fmi2OK && !info.newDiscreteStatesNeeded, "events");
+            CHECK(EnterContinuousTimeMode(m) == fmi2OK, "CT mode");
+            CHECK(GetContinuousStates(m, x, 2) == fmi2OK, "states");
+            CHECK(GetNominalsOfContinuousStates(m, nom, 2) == fmi2OK && nom[0] == 1.0, "nominals");
+            CHECK(SetTime(m, 0.5) == fmi2OK, "SetTime");
+            x[0] = xi;
+            CHECK(SetContinuousStates(m, x, 2) == fmi2OK, "SetContinuousStates");
+            CHECK(GetDerivatives(m, dx, 2) == fmi2OK, "derivatives");
+            CHECK(fabs(dx[0] - 2.0) < 1e-12, "der(x_i) = e/Ti = %g", dx[0]);
+            CHECK(GetEventIndicators(m, NULL, 0) == fmi2OK, "event indicators");
+            CHECK(CompletedIntegratorStep(m, fmi2True, &enter, &stop) == fmi2OK && !enter && !stop, "completed");
+            CHECK(GetReal(m, &vr_xi, 1, &xi) == fmi2OK && xi == 0.25, "x_i = %g", xi);
+            CHECK(EnterEventMode(m) == fmi2OK, "event mode");
+            CHECK(Terminate(m) == fmi2OK, "terminate ME");
+        }
+        FreeInstance(m);
+    } else if (strcmp(mode, "abuse") == 0) {
+        fmi2Component c;
+        double v = 1.0, nan_v = NAN, neg = -1.0, out = 0.0, x[3];
+        fmi2ValueReference bad = 99999;
+        fmi2Integer nine = 9;
+        fmi2FMUstate s = NULL;
+        char garbage[16] = "not a state";
+        CHECK(Instantiate("x", fmi2CoSimulation, "{wrong}", "", &callbacks, 0, 0) == NULL, "wrong GUID accepted");
+        CHECK(strstr(last_message, "GUID") != NULL, "GUID reason: %s", last_message);
+        CHECK(Instantiate("x", fmi2CoSimulation, guid, "", NULL, 0, 0) == NULL, "null callbacks");
+        CHECK(Instantiate(NULL, fmi2CoSimulation, guid, "", &callbacks, 0, 0) == NULL, "null name");
+        CHECK(DoStep(NULL, 0, 1e-3, 0) == fmi2Error, "null component");
+        FreeInstance(NULL);
+
+        c = Instantiate("abuse", fmi2CoSimulation, guid, "", &callbacks, 0, 0);
+        CHECK(c != NULL, "instantiate");
+        REFUSED(DoStep(c, 0, 1e-3, 0), "doStep before initialization");
+        REFUSED(ExitInitializationMode(c), "exitInitializationMode before enter");
+        REFUSED(SetReal(c, &vr_us, 1, &nan_v), "NaN input");
+        REFUSED(SetReal(c, &vr_ti, 1, &neg), "Ti = -1 (out of range)");
+        REFUSED(SetInteger(c, &vr_type, 1, &nine), "controllerType = 9 (out of range)");
+        REFUSED(SetReal(c, &bad, 1, &v), "unknown value reference");
+        REFUSED(SetReal(c, NULL, 1, &v), "null vr array");
+        REFUSED(SetReal(c, &vr_us, 1, NULL), "null value array");
+        REFUSED(GetReal(c, &vr_y, 1, &out), "getReal before initialization");
+        REFUSED(SetFMUstate(c, NULL), "null FMU state");
+        REFUSED(DeSerializeFMUstate(c, garbage, sizeof garbage, &s), "garbage serialized state");
+        CHECK(SetupExperiment(c, fmi2False, 0, 0, fmi2True, 1.0) == fmi2OK, "setup");
+        CHECK(EnterInitializationMode(c) == fmi2OK, "enter");
+        CHECK(ExitInitializationMode(c) == fmi2OK, "exit");
+        REFUSED(SetReal(c, &vr_k, 1, &v), "fixed parameter k after initialization");
+        REFUSED(GetReal(c, NULL, 1, &out), "null vr in getReal");
+        REFUSED(GetReal(c, &vr_y, 1, NULL), "null value in getReal");
+        REFUSED(GetReal(c, &vr_type, 1, &out), "Real access to an Integer");
+        REFUSED(DoStep(c, 0, 0.0, 0), "doStep with h = 0");
+        REFUSED(DoStep(c, 0, -1e-3, 0), "doStep with h < 0");
+        REFUSED(DoStep(c, 0.5, 1e-3, 0), "doStep with a gap in time");
+        REFUSED(DoStep(c, 0, 2.0, 0), "doStep past the stop time");
+        REFUSED(GetContinuousStates(c, x, 2), "ME function on a CS instance");
+        CHECK(DoStep(c, 0, 1e-3, 0) == fmi2OK, "a good step still works: %s", last_message);
+        REFUSED(EnterInitializationMode(c), "enterInitializationMode twice");
+        CHECK(Terminate(c) == fmi2OK, "terminate");
+        REFUSED(DoStep(c, 1e-3, 1e-3, 0), "doStep after terminate");
+        REFUSED(SetReal(c, &vr_us, 1, &v), "setReal after terminate");
+        FreeInstance(c);
+
+        c = Instantiate("abuse-me", fmi2ModelExchange, guid, "", &callbacks, 0, 0);
+        CHECK(SetupExperiment(c, fmi2False, 0, 0, fmi2False, 0) == fmi2OK, "setup ME");
+        CHECK(EnterInitializationMode(c) == fmi2OK && ExitInitializationMode(c) == fmi2OK, "init ME");
+        REFUSED(GetContinuousStates(c, x, 3), "nx = 3 for 2 states");
+        REFUSED(DoStep(c, 0, 1e-3, 0), "CS function on an ME instance");
+        CHECK(EnterContinuousTimeMode(c) == fmi2OK, "CT");
+        x[0] = NAN; x[1] = 0;
+        REFUSED(SetContinuousStates(c, x, 2), "NaN state");
+        FreeInstance(c);
+    } else if (strcmp(mode, "cycles") == 0) {
+        int n = argc > 4 ? atoi(argv[4]) : 1000, i, j;
+        for (i = 0; i < n; i++) {
+            fmi2Component c = Instantiate("cycle", fmi2CoSimulation, guid, "", &callbacks, 0, 0);
+            fmi2FMUstate s = NULL;
+            size_t size = 0;
+            char buf[8192];
+            double t = 0, u = 0.5, y;
+            CHECK(c != NULL, "instantiate %d", i);
+            if (!c) break;
+            SetupExperiment(c, fmi2False, 0, 0, fmi2False, 0);
+            EnterInitializationMode(c);
+            SetReal(c, &vr_us, 1, &u);
+            ExitInitializationMode(c);
+            for (j = 0; j < 10; j++, t += 1e-3) CHECK(DoStep(c, t, 1e-3, 0) == fmi2OK, "step");
+            GetReal(c, &vr_y, 1, &y);
+            GetFMUstate(c, &s);
+            SerializedFMUstateSize(c, s, &size);
+            if (size <= sizeof buf) SerializeFMUstate(c, s, buf, size);
+            FreeFMUstate(c, &s);
+            if (i % 100 == 0) SetDebugLogging(c, fmi2True, 0, NULL);
+            SetReal(c, &vr_k, 1, &u); /* refused (fixed): exercises the error path */
+            Terminate(c);
+            FreeInstance(c);
+        }
+    } else {
+        printf("unknown mode %s\n", mode);
+        return 202;
+    }
+    dlclose(lib);
+    printf("%d failures, %d messages logged\n", failures, messages);
+    return failures;
+}

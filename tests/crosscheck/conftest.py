@@ -1,0 +1,48 @@
+"""Shared fixtures: the packed FMUs (built once per session with `exosim pack`) and tool checks.
+
+Every tool a test needs must be present: a missing one fails the test, it never skips."""
+import os
+import shutil
+import subprocess
+import zipfile
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+DIST = ROOT / "dist"
+
+
+def require_tool(name: str) -> str:
+    path = shutil.which(name)
+    if path is None:
+        pytest.fail(f"required tool '{name}' is not installed (the test command installs it)")
+    return path
+
+
+@pytest.fixture(scope="session")
+def packed() -> Path:
+    """Runs `exosim pack` once and returns the dist folder."""
+    cargo = require_tool("cargo")
+    subprocess.run([cargo, "run", "--release", "-q", "-p", "exosim-cli", "--", "pack", "--out", str(DIST)],
+                   cwd=ROOT, check=True)
+    return DIST
+
+
+@pytest.fixture(scope="session")
+def pid_fmu(packed) -> Path:
+    return packed / "PidController.fmu"
+
+
+@pytest.fixture(scope="session")
+def pid_unzipped(pid_fmu, tmp_path_factory) -> Path:
+    d = tmp_path_factory.mktemp("pid")
+    with zipfile.ZipFile(pid_fmu) as z:
+        z.extractall(d)
+    return d
+
+
+def value_references(fmu: Path) -> dict:
+    from fmpy import read_model_description
+    md = read_model_description(str(fmu))
+    return {v.name: v.valueReference for v in md.modelVariables}, md.guid

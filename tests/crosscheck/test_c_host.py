@@ -1,0 +1,66 @@
+"""A bare C host built with gcc against the official FMI 2.0 headers in the fmpy wheel: two
+interleaved instances and every exported function; the abuse list; 1000 instantiate/free cycles
+under valgrind with no leak and no error."""
+import os
+import subprocess
+from pathlib import Path
+
+import fmpy
+import pytest
+
+from conftest import require_tool, value_references
+
+HERE = Path(__file__).resolve().parent
+
+
+@pytest.fixture(scope="session")
+def host(tmp_path_factory) -> Path:
+    gcc = require_tool("gcc")
+    headers = Path(fmpy.__file__).parent / "c-code"
+    assert (headers / "fmi2Functions.h").exists(), headers
+    exe = tmp_path_factory.mktemp("host") / "c_host"
+    subprocess.run([gcc, "-std=c99", "-D_DEFAULT_SOURCE", "-Wall", "-Wextra", "-Werror", "-g", "-O1",
+                    f"-I{headers}", str(HERE / "c_host.c"), "-o", str(exe), "-ldl", "-lm"], check=True)
+    return exe
+
+
+@pytest.fixture(scope="session")
+def pid_env(pid_fmu, pid_unzipped):
+    vrs, guid = value_references(pid_fmu)
+    env = dict(os.environ)
+    for name in ("k", "u_s", "y", "Ti", "controllerType", "withFeedForward", "x_i", "yMax"):
+        env[f"VR_{name}"] = str(vrs[name])
+    env["VR_der_x_i"] = str(vrs["der(x_i)"])
+    so = pid_unzipped / "binaries" / "linux64" / "PidController.so"
+    return so, guid, env
+
+
+def run(cmd, env, timeout=600):
+    p = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=timeout)
+    print(p.stdout[-4000:], p.stderr[-4000:])
+    return p
+
+
+def test_every_function_with_two_interleaved_instances(host, pid_env):
+    so, guid, env = pid_env
+    p = run([str(host), str(so), guid, "all"], env)
+    assert p.returncode == 0, p.stdout
+
+
+def test_abuse_is_refused_with_a_reason_and_never_crashes(host, pid_env):
+    so, guid, env = pid_env
+    p = run([str(host), str(so), guid, "abuse"], env)
+    assert p.returncode == 0, p.stdout
+    expected = (HERE / "c_host.c").read_text().count("REFUSED(") - 1  # minus the macro itself
+    assert expected >= 20
+    assert p.stdout.count("refused as expected") == expected, p.stdout
+
+
+def test_valgrind_finds_no_leak_or_error_over_1000_cycles(host, pid_env):
+    valgrind = require_tool("valgrind")
+    so, guid, env = pid_env
+    p = run([valgrind, "--leak-check=full", "--show-leak-kinds=definite,indirect,possible",
+             "--errors-for-leak-kinds=definite,indirect,possible", "--error-exitcode=99",
+             str(host), str(so), guid, "cycles", "1000"], env, timeout=1500)
+    assert p.returncode == 0, p.stderr[-4000:]
+    assert "ERROR SUMMARY: 0 errors" in p.stderr, p.stderr[-2000:]

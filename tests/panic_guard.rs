@@ -1,0 +1,56 @@
+//! A panic inside model code never unwinds into the host: the call returns fmi2Fatal with a
+//! logged reason, and the instance refuses everything after it but fmi2FreeInstance.
+
+mod common;
+
+use common::Fmu;
+use exosim::fmi2::abi::fmi2Status::*;
+use exosim::model::{Model, ModelInfo};
+use exosim::ModelInterface;
+use serde::{Deserialize, Serialize};
+
+/// der(x) = -k*x; panics when the input `trigger` exceeds 1 (a stand-in for a model bug).
+#[derive(ModelInterface, Clone, Serialize, Deserialize)]
+struct Fragile {
+    #[var(causality = "parameter", unit = "1/s", start = 1.0, min = 0.0, description = "decay rate")]
+    k: f64,
+    #[var(causality = "input", unit = "1", start = 0.0, description = "panics above 1")]
+    trigger: f64,
+    #[var(state, unit = "1", start = 1.0, initial = "exact", description = "the state")]
+    x: f64,
+}
+
+impl Model for Fragile {
+    const INFO: ModelInfo = ModelInfo {
+        name: "Fragile",
+        description: "test model",
+        equations: &["der(x) = -k*x"],
+        default_experiment: (0.0, 1.0, 0.1),
+    };
+    fn derivatives(&self, _t: f64, dx: &mut [f64]) {
+        assert!(self.trigger <= 1.0, "trigger = {} went above 1", self.trigger);
+        dx[0] = -self.k * self.x;
+    }
+    fn calculate(&mut self, _t: f64) {}
+}
+
+#[test]
+fn dahlquist_decays_to_the_exact_value() {
+    // x(1) = exp(-1) within the FMU tolerance 1e-6 relative, h = 0.1 (Reference FMUs' Dahlquist).
+    let f = Fmu::<Fragile>::initialized(true, &[], &[]);
+    f.run(0.0, 0.1, 1.0);
+    let x = f.get("x");
+    assert!((x - (-1.0f64).exp()).abs() <= 1e-6 * x, "x(1) = {x}");
+}
+
+#[test]
+fn a_panic_becomes_fmi2_fatal() {
+    let f = Fmu::<Fragile>::initialized(true, &[], &[]);
+    assert_eq!(f.step(0.0, 0.1), fmi2OK);
+    assert_eq!(f.set("trigger", 2.0), fmi2OK);
+    assert_eq!(f.step(0.1, 0.1), fmi2Fatal);
+    let m = f.last_message();
+    assert!(m.contains("panic") && m.contains("trigger = 2 went above 1"), "{m}");
+    assert_eq!(f.set("trigger", 0.0), fmi2Fatal, "a fatal instance refuses further calls");
+    assert!(f.last_message().contains("only fmi2FreeInstance"));
+}
