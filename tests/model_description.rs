@@ -8,9 +8,15 @@ fn checked_in_model_descriptions_are_up_to_date() {
     let root = exosim_cli::workspace_root();
     for spec in exosim_cli::FMUS {
         let generated = (spec.model_description)().expect("valid declaration");
-        let path = root.join("modelDescription").join(format!("{}.xml", spec.model_name));
-        let checked_in = std::fs::read_to_string(&path)
-            .unwrap_or_else(|e| panic!("{}: {e}; run `cargo run -p exosim-cli -- pack`", path.display()));
+        let path = root
+            .join("modelDescription")
+            .join(format!("{}.xml", spec.model_name));
+        let checked_in = std::fs::read_to_string(&path).unwrap_or_else(|e| {
+            panic!(
+                "{}: {e}; run `cargo run -p exosim-cli -- pack`",
+                path.display()
+            )
+        });
         assert!(
             generated == checked_in,
             "{} is stale: the declaration of {} changed; run `cargo run -p exosim-cli -- pack` and commit it",
@@ -30,7 +36,7 @@ fn the_pid_declaration_is_valid_and_the_guid_is_stable() {
 
 #[test]
 fn declaration_errors_are_found() {
-    use exosim::model::{Causality, Variable, VariableType, Variability};
+    use exosim::model::{Causality, Variability, Variable, VariableType};
     let base = exosim::fmi2::variables::<pid_controller::PidController>()[0];
     let bad = Variable {
         name: "p",
@@ -43,5 +49,8 @@ fn declaration_errors_are_found() {
         ..base
     };
     let e = check_declaration(&[bad]).unwrap_err();
-    assert!(e.contains("furlong") && e.contains("needs a start value"), "{e}");
+    assert!(
+        e.contains("furlong") && e.contains("needs a start value"),
+        "{e}"
+    );
 }

@@ -12,11 +12,28 @@ use serde::{Deserialize, Serialize};
 /// der(x) = -k*x; panics when the input `trigger` exceeds 1 (a stand-in for a model bug).
 #[derive(ModelInterface, Clone, Serialize, Deserialize)]
 struct Fragile {
-    #[var(causality = "parameter", unit = "1/s", start = 1.0, min = 0.0, description = "decay rate")]
+    #[var(
+        causality = "parameter",
+        unit = "1/s",
+        start = 1.0,
+        min = 0.0,
+        description = "decay rate"
+    )]
     k: f64,
-    #[var(causality = "input", unit = "1", start = 0.0, description = "panics above 1")]
+    #[var(
+        causality = "input",
+        unit = "1",
+        start = 0.0,
+        description = "panics above 1"
+    )]
     trigger: f64,
-    #[var(state, unit = "1", start = 1.0, initial = "exact", description = "the state")]
+    #[var(
+        state,
+        unit = "1",
+        start = 1.0,
+        initial = "exact",
+        description = "the state"
+    )]
     x: f64,
 }
 
@@ -28,7 +45,11 @@ impl Model for Fragile {
         default_experiment: (0.0, 1.0, 0.1),
     };
     fn derivatives(&self, _t: f64, dx: &mut [f64]) {
-        assert!(self.trigger <= 1.0, "trigger = {} went above 1", self.trigger);
+        assert!(
+            self.trigger <= 1.0,
+            "trigger = {} went above 1",
+            self.trigger
+        );
         dx[0] = -self.k * self.x;
     }
     fn calculate(&mut self, _t: f64) {}
@@ -50,7 +71,14 @@ fn a_panic_becomes_fmi2_fatal() {
     assert_eq!(f.set("trigger", 2.0), fmi2OK);
     assert_eq!(f.step(0.1, 0.1), fmi2Fatal);
     let m = f.last_message();
-    assert!(m.contains("panic") && m.contains("trigger = 2 went above 1"), "{m}");
-    assert_eq!(f.set("trigger", 0.0), fmi2Fatal, "a fatal instance refuses further calls");
+    assert!(
+        m.contains("panic") && m.contains("trigger = 2 went above 1"),
+        "{m}"
+    );
+    assert_eq!(
+        f.set("trigger", 0.0),
+        fmi2Fatal,
+        "a fatal instance refuses further calls"
+    );
     assert!(f.last_message().contains("only fmi2FreeInstance"));
 }

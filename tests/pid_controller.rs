@@ -23,7 +23,14 @@ fn close(actual: f64, expected: f64, rel: f64, what: &str) {
 }
 
 fn pid_a() -> Vec<(&'static str, f64)> {
-    vec![("k", 2.0), ("Ti", 0.5), ("Td", 0.1), ("Nd", 10.0), ("wd", 0.0), ("yMax", 1e6)]
+    vec![
+        ("k", 2.0),
+        ("Ti", 0.5),
+        ("Td", 0.1),
+        ("Nd", 10.0),
+        ("wd", 0.0),
+        ("yMax", 1e6),
+    ]
 }
 
 #[test]
@@ -37,7 +44,12 @@ fn case_a_setpoint_step_is_a_ramp() {
         let mut t = 0.0;
         for t_check in [0.25, 0.5, 1.0] {
             t = f.run(t, h, t_check);
-            close(f.get("y"), 2.0 * (1.0 + 2.0 * t_check), REL, &format!("y({t_check}) at h = {h}"));
+            close(
+                f.get("y"),
+                2.0 * (1.0 + 2.0 * t_check),
+                REL,
+                &format!("y({t_check}) at h = {h}"),
+            );
         }
     }
 }
@@ -55,7 +67,12 @@ fn case_b_measurement_step_gives_the_filtered_derivative_kick() {
         let mut t = 0.0;
         for t_check in [0.01, 0.05, 0.2, 1.0] {
             t = f.run(t, h, t_check);
-            close(f.get("y"), exact(t_check), REL, &format!("y({t_check}) at h = {h}"));
+            close(
+                f.get("y"),
+                exact(t_check),
+                REL,
+                &format!("y({t_check}) at h = {h}"),
+            );
         }
     }
 }
@@ -63,7 +80,13 @@ fn case_b_measurement_step_gives_the_filtered_derivative_kick() {
 #[test]
 fn case_c_saturated_pi_tracks_with_time_constant_ni_ti() {
     // x_i(t) = 0.4*(1 - exp(-t/0.45)); y = yMax = 1 throughout; v -> yMax + k*Ni*e = 2.8.
-    let p = [("k", 2.0), ("Ti", 0.5), ("Ni", 0.9), ("yMax", 1.0), ("u_s", 1.0)];
+    let p = [
+        ("k", 2.0),
+        ("Ti", 0.5),
+        ("Ni", 0.9),
+        ("yMax", 1.0),
+        ("u_s", 1.0),
+    ];
     for h in STEPS {
         let f = Fmu::<Pid>::initialized(true, &p, &[("controllerType", 2)]);
         let mut t = 0.0;
@@ -74,7 +97,12 @@ fn case_c_saturated_pi_tracks_with_time_constant_ni_ti() {
             assert_eq!(f.get("y"), 1.0, "saturated output at t = {t_check}");
             close(f.get("y_unlimited"), 2.0 * (1.0 + xi), REL, "v");
         }
-        close(0.4 * (1.0 - (-1.0f64).exp()), 0.25285, 1e-4, "oracle x_i(0.45)");
+        close(
+            0.4 * (1.0 - (-1.0f64).exp()),
+            0.25285,
+            1e-4,
+            "oracle x_i(0.45)",
+        );
         f.run(t, h.max(1e-3), 20.0);
         close(f.get("y_unlimited"), 2.8, REL, "v(inf) = yMax + k*Ni*e");
         close(f.get("x_i"), 0.4, REL, "x_i(inf) = yMax/k + (Ni - 1)*e");
@@ -89,7 +117,11 @@ fn case_d_limiter_bounds_the_output_and_ymin_defaults_to_minus_ymax() {
         assert_eq!(f.set("u_s", u), fmi2OK);
         assert_eq!(f.get("y"), y, "u_s = {u}");
     }
-    let g = Fmu::<Pid>::initialized(true, &[("yMax", 0.5), ("yMin", -0.1)], &[("controllerType", 1)]);
+    let g = Fmu::<Pid>::initialized(
+        true,
+        &[("yMax", 0.5), ("yMin", -0.1)],
+        &[("controllerType", 1)],
+    );
     assert_eq!(g.set("u_s", -3.0), fmi2OK);
     assert_eq!(g.get("y"), -0.1, "explicit yMin");
     // A PID with a large oscillating error never leaves [yMin, yMax].
@@ -106,7 +138,17 @@ fn case_d_limiter_bounds_the_output_and_ymin_defaults_to_minus_ymax() {
 
 /// A run with a setpoint that is piecewise constant on a 1e-2 s grid, saturating at times.
 fn grid_run(h: f64) -> Vec<(f64, f64)> {
-    let f = Fmu::<Pid>::initialized(true, &[("k", 4.0), ("Ti", 0.2), ("Td", 0.05), ("yMax", 2.0), ("wd", 0.5)], &[]);
+    let f = Fmu::<Pid>::initialized(
+        true,
+        &[
+            ("k", 4.0),
+            ("Ti", 0.2),
+            ("Td", 0.05),
+            ("yMax", 2.0),
+            ("wd", 0.5),
+        ],
+        &[],
+    );
     let per = (1e-2 / h).round() as usize;
     let mut out = Vec::new();
     let mut t = 0.0;
@@ -132,8 +174,16 @@ fn co_simulation_results_do_not_depend_on_the_step_size() {
         let run = grid_run(h);
         for (i, (a, b)) in run.iter().zip(&reference).enumerate() {
             let scale = 1.0f64.max(b.0.abs());
-            assert!((a.0 - b.0).abs() <= REL * scale, "x_i at grid point {i}, h = {h}: {} vs {}", a.0, b.0);
-            assert!((a.1 - b.1).abs() <= REL * 1.0f64.max(b.1.abs()), "x_d at grid point {i}, h = {h}");
+            assert!(
+                (a.0 - b.0).abs() <= REL * scale,
+                "x_i at grid point {i}, h = {h}: {} vs {}",
+                a.0,
+                b.0
+            );
+            assert!(
+                (a.1 - b.1).abs() <= REL * 1.0f64.max(b.1.abs()),
+                "x_d at grid point {i}, h = {h}"
+            );
         }
     }
 }
@@ -160,9 +210,15 @@ fn saved_state_restores_the_continuation_bit_for_bit() {
     let mut state = std::ptr::null_mut();
     assert_eq!(unsafe { x::get_fmu_state::<Pid>(f.c, &mut state) }, fmi2OK);
     let mut size = 0usize;
-    assert_eq!(unsafe { x::serialized_fmu_state_size::<Pid>(f.c, state, &mut size) }, fmi2OK);
+    assert_eq!(
+        unsafe { x::serialized_fmu_state_size::<Pid>(f.c, state, &mut size) },
+        fmi2OK
+    );
     let mut bytes = vec![0 as std::ffi::c_char; size];
-    assert_eq!(unsafe { x::serialize_fmu_state::<Pid>(f.c, state, bytes.as_mut_ptr(), size) }, fmi2OK);
+    assert_eq!(
+        unsafe { x::serialize_fmu_state::<Pid>(f.c, state, bytes.as_mut_ptr(), size) },
+        fmi2OK
+    );
     let first = continuation(&f, t);
 
     assert_eq!(unsafe { x::set_fmu_state::<Pid>(f.c, state) }, fmi2OK);
@@ -190,11 +246,32 @@ fn directional_derivatives_are_the_analytic_jacobian() {
     // Analytic Jacobian against forward differences (1e-6 relative to max(1, |entry|)),
     // unsaturated and saturated.
     for u_s in [0.3, 5.0] {
-        let f = Fmu::<Pid>::initialized(false, &[("k", 2.0), ("wd", 0.4), ("yMax", 2.0), ("u_s", u_s), ("u_m", 0.1)], &[]);
+        let f = Fmu::<Pid>::initialized(
+            false,
+            &[
+                ("k", 2.0),
+                ("wd", 0.4),
+                ("yMax", 2.0),
+                ("u_s", u_s),
+                ("u_m", 0.1),
+            ],
+            &[],
+        );
         let unknown = [vr::<Pid>("der(x_i)"), vr::<Pid>("der(x_d)"), vr::<Pid>("y")];
-        let known = [vr::<Pid>("x_i"), vr::<Pid>("x_d"), vr::<Pid>("u_s"), vr::<Pid>("u_m")];
+        let known = [
+            vr::<Pid>("x_i"),
+            vr::<Pid>("x_d"),
+            vr::<Pid>("u_s"),
+            vr::<Pid>("u_m"),
+        ];
         let mut model = Pid::default();
-        for (n, v) in [("k", 2.0), ("wd", 0.4), ("yMax", 2.0), ("u_s", u_s), ("u_m", 0.1)] {
+        for (n, v) in [
+            ("k", 2.0),
+            ("wd", 0.4),
+            ("yMax", 2.0),
+            ("u_s", u_s),
+            ("u_m", 0.1),
+        ] {
             model.set_real_by_name(n, v);
         }
         model.calculate(0.0);
@@ -205,7 +282,15 @@ fn directional_derivatives_are_the_analytic_jacobian() {
             let mut dv = [0.0; 3];
             let seed = 1.0;
             let s = unsafe {
-                x::get_directional_derivative::<Pid>(f.c, unknown.as_ptr(), 3, &k, 1, &seed, dv.as_mut_ptr())
+                x::get_directional_derivative::<Pid>(
+                    f.c,
+                    unknown.as_ptr(),
+                    3,
+                    &k,
+                    1,
+                    &seed,
+                    dv.as_mut_ptr(),
+                )
             };
             assert_eq!(s, fmi2OK, "{:?}", f.messages());
             for (ri, &row) in rows.iter().enumerate() {
@@ -241,7 +326,10 @@ fn bad_values_are_refused_with_the_variable_value_and_range() {
     assert!(m.contains("Ti = -1") && m.contains("[1e-12, inf) s"), "{m}");
     assert_eq!(f.set_int("controllerType", 7), fmi2Error);
     let m = f.last_message();
-    assert!(m.contains("controllerType = 7") && m.contains("[1, 4]"), "{m}");
+    assert!(
+        m.contains("controllerType = 7") && m.contains("[1, 4]"),
+        "{m}"
+    );
     assert_eq!(f.set("u_s", f64::INFINITY), fmi2Error);
     assert!(f.last_message().contains("u_s = inf"));
     // Unknown value reference, wrong type, null pointers.
@@ -250,17 +338,30 @@ fn bad_values_are_refused_with_the_variable_value_and_range() {
     assert_eq!(unsafe { x::set_real::<Pid>(f.c, &bad, 1, &v) }, fmi2Error);
     assert!(f.last_message().contains("unknown value reference 9999"));
     let int_vr = vr::<Pid>("controllerType");
-    assert_eq!(unsafe { x::set_real::<Pid>(f.c, &int_vr, 1, &v) }, fmi2Error);
+    assert_eq!(
+        unsafe { x::set_real::<Pid>(f.c, &int_vr, 1, &v) },
+        fmi2Error
+    );
     assert!(f.last_message().contains("controllerType"));
-    assert_eq!(unsafe { x::set_real::<Pid>(f.c, std::ptr::null(), 1, &v) }, fmi2Error);
+    assert_eq!(
+        unsafe { x::set_real::<Pid>(f.c, std::ptr::null(), 1, &v) },
+        fmi2Error
+    );
     assert!(f.last_message().contains("null pointer"));
     // A refused call changed nothing.
     assert_eq!(f.setup(0.0, Some(1.0)), fmi2OK);
     assert_eq!(unsafe { x::enter_initialization_mode::<Pid>(f.c) }, fmi2OK);
     let (k_vr, ti_vr) = (vr::<Pid>("k"), vr::<Pid>("Ti"));
     let both = [k_vr, ti_vr];
-    assert_eq!(unsafe { x::set_real::<Pid>(f.c, both.as_ptr(), 2, [5.0, -2.0].as_ptr()) }, fmi2Error);
-    assert_eq!(f.get("k"), 1.0, "the valid half of a refused call is not applied");
+    assert_eq!(
+        unsafe { x::set_real::<Pid>(f.c, both.as_ptr(), 2, [5.0, -2.0].as_ptr()) },
+        fmi2Error
+    );
+    assert_eq!(
+        f.get("k"),
+        1.0,
+        "the valid half of a refused call is not applied"
+    );
     // Cross-parameter checks at fmi2ExitInitializationMode.
     assert_eq!(f.set("k", 0.0), fmi2OK);
     assert_eq!(f.exit_init(), fmi2Error);
@@ -280,7 +381,9 @@ fn bad_values_are_refused_with_the_variable_value_and_range() {
     assert!(f.last_message().contains("communicationStepSize = 0"));
     assert_eq!(f.step(0.0, -1e-3), fmi2Error);
     assert_eq!(f.step(0.5, 1e-3), fmi2Error);
-    assert!(f.last_message().contains("does not continue the previous step"));
+    assert!(f
+        .last_message()
+        .contains("does not continue the previous step"));
     assert_eq!(f.step(0.0, 2.0), fmi2Error);
     assert!(f.last_message().contains("stop time"));
     assert_eq!(f.step(0.0, 0.1), fmi2OK);
@@ -292,7 +395,11 @@ fn bad_values_are_refused_with_the_variable_value_and_range() {
     assert!(f.last_message().contains("Illegal call sequence"));
     assert_eq!(f.set("u_s", 1.0), fmi2Error);
     assert_eq!(unsafe { x::reset::<Pid>(f.c) }, fmi2OK);
-    assert_eq!(f.set("k", 2.0), fmi2OK, "parameters are settable again after fmi2Reset");
+    assert_eq!(
+        f.set("k", 2.0),
+        fmi2OK,
+        "parameters are settable again after fmi2Reset"
+    );
 }
 
 #[test]
@@ -300,13 +407,25 @@ fn instantiate_refuses_a_wrong_guid_or_empty_name() {
     let log = exosim::import::logger::LogSink::new(false);
     let cb = log.callbacks();
     let name = c"x";
-    let c = unsafe { x::instantiate::<Pid>(name.as_ptr(), 1, c"{0}".as_ptr(), std::ptr::null(), &cb, 0, 0) };
+    let c = unsafe {
+        x::instantiate::<Pid>(
+            name.as_ptr(),
+            1,
+            c"{0}".as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        )
+    };
     assert!(c.is_null());
     assert!(log.take().last().unwrap().message.contains("GUID"));
     let g = std::ffi::CString::new(exosim::fmi2::guid::<Pid>()).unwrap();
-    let c = unsafe { x::instantiate::<Pid>(c"".as_ptr(), 1, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+    let c =
+        unsafe { x::instantiate::<Pid>(c"".as_ptr(), 1, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
     assert!(c.is_null());
-    let c = unsafe { x::instantiate::<Pid>(name.as_ptr(), 7, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+    let c =
+        unsafe { x::instantiate::<Pid>(name.as_ptr(), 7, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
     assert!(c.is_null());
     assert!(log.take().last().unwrap().message.contains("fmuType = 7"));
 }
@@ -334,13 +453,25 @@ fn logging_obeys_logging_on_and_categories() {
     let f = Fmu::<Pid>::initialized(true, &[], &[]);
     f.messages();
     f.run(0.0, 1e-3, 0.002);
-    assert!(f.messages().is_empty(), "nothing but errors is logged while loggingOn is false");
+    assert!(
+        f.messages().is_empty(),
+        "nothing but errors is logged while loggingOn is false"
+    );
     let cats = [c"logSolver".as_ptr()];
-    assert_eq!(unsafe { x::set_debug_logging::<Pid>(f.c, 1, 1, cats.as_ptr()) }, fmi2OK);
+    assert_eq!(
+        unsafe { x::set_debug_logging::<Pid>(f.c, 1, 1, cats.as_ptr()) },
+        fmi2OK
+    );
     f.run(0.002, 1e-3, 0.004);
     let m = f.messages();
-    assert!(!m.is_empty() && m.iter().all(|r| r.category == "logSolver"), "{m:?}");
+    assert!(
+        !m.is_empty() && m.iter().all(|r| r.category == "logSolver"),
+        "{m:?}"
+    );
     let bad = [c"noSuchCategory".as_ptr()];
-    assert_eq!(unsafe { x::set_debug_logging::<Pid>(f.c, 1, 1, bad.as_ptr()) }, fmi2Error);
+    assert_eq!(
+        unsafe { x::set_debug_logging::<Pid>(f.c, 1, 1, bad.as_ptr()) },
+        fmi2Error
+    );
     assert!(f.last_message().contains("noSuchCategory"));
 }

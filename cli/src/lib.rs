@@ -6,7 +6,9 @@ use std::process::Command;
 use exosim::pack::{write_fmu, FmuSpec};
 
 /// Every FMU of the library: its crate and its model.
-pub const FMUS: &[FmuSpec] = &[FmuSpec::of::<pid_controller::PidController>("pid_controller")];
+pub const FMUS: &[FmuSpec] = &[FmuSpec::of::<pid_controller::PidController>(
+    "pid_controller",
+)];
 
 /// The workspace root (where `Cargo.toml`, `modelDescription/` and `dist/` are).
 pub fn workspace_root() -> PathBuf {
@@ -28,7 +30,15 @@ pub fn build_library(spec: &FmuSpec) -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let status = Command::new(&cargo)
         .current_dir(&root)
-        .args(["build", "--release", "--lib", "-p", spec.crate_name, "--features", "fmu"])
+        .args([
+            "build",
+            "--release",
+            "--lib",
+            "-p",
+            spec.crate_name,
+            "--features",
+            "fmu",
+        ])
         .status()
         .map_err(|e| format!("cannot run {cargo}: {e}"))?;
     if !status.success() {
@@ -37,7 +47,9 @@ pub fn build_library(spec: &FmuSpec) -> Result<PathBuf, String> {
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
-    let lib = target.join("release").join(format!("lib{}.so", spec.crate_name));
+    let lib = target
+        .join("release")
+        .join(format!("lib{}.so", spec.crate_name));
     if !lib.exists() {
         return Err(format!("the build left no {}", lib.display()));
     }
@@ -49,7 +61,8 @@ pub fn pack(spec: &FmuSpec, out_dir: &Path) -> Result<PathBuf, String> {
     let lib = build_library(spec)?;
     let xml = (spec.model_description)()?;
     let md_dir = workspace_root().join("modelDescription");
-    std::fs::create_dir_all(&md_dir).map_err(|e| format!("cannot create {}: {e}", md_dir.display()))?;
+    std::fs::create_dir_all(&md_dir)
+        .map_err(|e| format!("cannot create {}: {e}", md_dir.display()))?;
     let md = md_dir.join(format!("{}.xml", spec.model_name));
     std::fs::write(&md, xml).map_err(|e| format!("cannot write {}: {e}", md.display()))?;
     write_fmu(spec, &lib, out_dir)

@@ -6,7 +6,11 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
-#[command(name = "exosim", version, about = "FMI co-simulation components for exoskeleton design")]
+#[command(
+    name = "exosim",
+    version,
+    about = "FMI co-simulation components for exoskeleton design"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Cmd,
@@ -42,8 +46,12 @@ fn main() -> ExitCode {
                     match exosim_cli::find(m) {
                         Some(s) => v.push(s),
                         None => {
-                            let known: Vec<_> = exosim_cli::FMUS.iter().map(|s| s.model_name).collect();
-                            eprintln!("exosim pack: unknown FMU \"{m}\" (known: {})", known.join(", "));
+                            let known: Vec<_> =
+                                exosim_cli::FMUS.iter().map(|s| s.model_name).collect();
+                            eprintln!(
+                                "exosim pack: unknown FMU \"{m}\" (known: {})",
+                                known.join(", ")
+                            );
                             return ExitCode::from(2);
                         }
                     }

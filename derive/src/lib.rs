@@ -188,10 +188,16 @@ fn enum_token(kind: &str, value: &str, field: &syn::Ident) -> syn::Result<Tokens
 fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
     let name = &input.ident;
     let Data::Struct(data) = &input.data else {
-        return Err(syn::Error::new_spanned(input, "ModelInterface needs a struct"));
+        return Err(syn::Error::new_spanned(
+            input,
+            "ModelInterface needs a struct",
+        ));
     };
     let Fields::Named(fields) = &data.fields else {
-        return Err(syn::Error::new_spanned(input, "ModelInterface needs named fields"));
+        return Err(syn::Error::new_spanned(
+            input,
+            "ModelInterface needs named fields",
+        ));
     };
     let mut vars = Vec::new();
     let mut internal = Vec::new();
@@ -217,13 +223,14 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
         let field = &v.field;
         let vname = &v.name;
         let causality = enum_token("causality", &v.causality, field)?;
-        let variability_text = v.variability.clone().unwrap_or_else(|| {
-            match (v.causality.as_str(), v.kind) {
-                ("parameter" | "calculatedParameter", _) => "fixed".into(),
-                (_, Kind::Real) => "continuous".into(),
-                _ => "discrete".into(),
-            }
-        });
+        let variability_text =
+            v.variability
+                .clone()
+                .unwrap_or_else(|| match (v.causality.as_str(), v.kind) {
+                    ("parameter" | "calculatedParameter", _) => "fixed".into(),
+                    (_, Kind::Real) => "continuous".into(),
+                    _ => "discrete".into(),
+                });
         let variability = enum_token("variability", &variability_text, field)?;
         let initial = match &v.initial {
             Some(i) => {

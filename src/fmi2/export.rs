@@ -11,10 +11,10 @@ use std::ptr;
 
 use serde::{Deserialize, Serialize};
 
-pub use super::instance::Mode;
 use super::abi::*;
-use super::instance::{mask, Instance, Outcome, Snapshot};
 use super::guid;
+pub use super::instance::Mode;
+use super::instance::{mask, Instance, Outcome, Snapshot};
 use crate::model::Model;
 
 use fmi2Status::*;
@@ -59,7 +59,9 @@ unsafe fn guarded<M: Model>(
         inst.log(
             fmi2Fatal,
             "logStatusFatal",
-            &format!("{function}: the instance had a fatal error; only fmi2FreeInstance is allowed"),
+            &format!(
+                "{function}: the instance had a fatal error; only fmi2FreeInstance is allowed"
+            ),
         );
         return fmi2Fatal;
     }
@@ -81,7 +83,10 @@ unsafe fn guarded<M: Model>(
             inst.log(
                 fmi2Fatal,
                 "logStatusFatal",
-                &format!("{function}: internal error (panic): {}", panic_text(&*payload)),
+                &format!(
+                    "{function}: internal error (panic): {}",
+                    panic_text(&*payload)
+                ),
             );
             fmi2Fatal
         }
@@ -94,7 +99,9 @@ unsafe fn arr<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Strin
         return Ok(&[]);
     }
     if p.is_null() {
-        return Err(format!("{what} is a null pointer but n = {n} values were announced"));
+        return Err(format!(
+            "{what} is a null pointer but n = {n} values were announced"
+        ));
     }
     // SAFETY: the caller promises `n` readable values, as the FMI standard requires.
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
@@ -106,7 +113,9 @@ unsafe fn arr_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T],
         return Ok(&mut []);
     }
     if p.is_null() {
-        return Err(format!("{what} is a null pointer but n = {n} values were announced"));
+        return Err(format!(
+            "{what} is a null pointer but n = {n} values were announced"
+        ));
     }
     // SAFETY: as for `arr`, with writable memory.
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
@@ -187,7 +196,10 @@ pub unsafe extern "C" fn instantiate<M: Model>(
             unsafe { CStr::from_ptr(instance_name) }
         };
         if name.is_empty() {
-            complain(name, "fmi2Instantiate: instanceName must be a non-empty string");
+            complain(
+                name,
+                "fmi2Instantiate: instanceName must be a non-empty string",
+            );
             return ptr::null_mut();
         }
         let co_simulation = match fmu_type {
@@ -263,11 +275,16 @@ pub unsafe extern "C" fn setup_experiment<M: Model>(
 
 /// `fmi2EnterInitializationMode`.
 pub unsafe extern "C" fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    guarded::<M>(c, "fmi2EnterInitializationMode", mask::INSTANTIATED, |inst| {
-        inst.data.mode = Mode::InitializationMode;
-        inst.invalidate();
-        Ok(fmi2OK)
-    })
+    guarded::<M>(
+        c,
+        "fmi2EnterInitializationMode",
+        mask::INSTANTIATED,
+        |inst| {
+            inst.data.mode = Mode::InitializationMode;
+            inst.invalidate();
+            Ok(fmi2OK)
+        },
+    )
 }
 
 /// `fmi2ExitInitializationMode`.
@@ -351,7 +368,9 @@ pub unsafe extern "C" fn get_string<M: Model>(
         let vr = arr(vr, n, "fmi2GetString: vr")?;
         arr_mut(values, n, "fmi2GetString: value")?;
         match vr.first() {
-            Some(v) => Err(format!("fmi2GetString: value reference {v} is not a String variable (this FMU has none)")),
+            Some(v) => Err(format!(
+                "fmi2GetString: value reference {v} is not a String variable (this FMU has none)"
+            )),
             None => Ok(fmi2OK),
         }
     })
@@ -411,7 +430,9 @@ pub unsafe extern "C" fn set_string<M: Model>(
         let vr = arr(vr, n, "fmi2SetString: vr")?;
         arr(values, n, "fmi2SetString: value")?;
         match vr.first() {
-            Some(v) => Err(format!("fmi2SetString: value reference {v} is not a String variable (this FMU has none)")),
+            Some(v) => Err(format!(
+                "fmi2SetString: value reference {v} is not a String variable (this FMU has none)"
+            )),
             None => Ok(fmi2OK),
         }
     })
@@ -427,7 +448,9 @@ pub unsafe extern "C" fn get_fmu_state<M: Model>(
         let existing = *state as *mut SavedState<M>;
         if !existing.is_null() {
             if (*existing).magic != STATE_MAGIC {
-                return Err("fmi2GetFMUstate: *FMUstate is not null and not a state of this FMU".into());
+                return Err(
+                    "fmi2GetFMUstate: *FMUstate is not null and not a state of this FMU".into(),
+                );
             }
             (*existing).snapshot = inst.data.clone();
         } else {
@@ -441,7 +464,10 @@ pub unsafe extern "C" fn get_fmu_state<M: Model>(
     })
 }
 
-unsafe fn saved<'a, M: Model>(state: fmi2FMUstate, function: &str) -> Result<&'a SavedState<M>, String> {
+unsafe fn saved<'a, M: Model>(
+    state: fmi2FMUstate,
+    function: &str,
+) -> Result<&'a SavedState<M>, String> {
     let s = state as *const SavedState<M>;
     if s.is_null() {
         return Err(format!("{function}: FMUstate is a null pointer"));
@@ -456,7 +482,10 @@ unsafe fn saved<'a, M: Model>(state: fmi2FMUstate, function: &str) -> Result<&'a
 }
 
 /// `fmi2SetFMUstate`.
-pub unsafe extern "C" fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn set_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2SetFMUstate", mask::ANY, |inst| {
         let s = saved::<M>(state, "fmi2SetFMUstate")?;
         inst.restore(&s.snapshot);
@@ -465,7 +494,10 @@ pub unsafe extern "C" fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FM
 }
 
 /// `fmi2FreeFMUstate`.
-pub unsafe extern "C" fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn free_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2FreeFMUstate", mask::ANY, |_| {
         if state.is_null() || (*state).is_null() {
             return Ok(fmi2OK);
@@ -535,9 +567,14 @@ pub unsafe extern "C" fn deserialize_fmu_state<M: Model>(
 ) -> fmi2Status {
     guarded::<M>(c, "fmi2DeSerializeFMUstate", mask::ANY, |_| {
         out_ptr(state, "fmi2DeSerializeFMUstate: FMUstate")?;
-        let data = arr(bytes as *const u8, size, "fmi2DeSerializeFMUstate: serializedState")?;
-        let parsed: SerializedState<M> = serde_json::from_slice(data)
-            .map_err(|e| format!("fmi2DeSerializeFMUstate: not a serialized state of this FMU: {e}"))?;
+        let data = arr(
+            bytes as *const u8,
+            size,
+            "fmi2DeSerializeFMUstate: serializedState",
+        )?;
+        let parsed: SerializedState<M> = serde_json::from_slice(data).map_err(|e| {
+            format!("fmi2DeSerializeFMUstate: not a serialized state of this FMU: {e}")
+        })?;
         if parsed.guid != guid::<M>() {
             return Err(format!(
                 "fmi2DeSerializeFMUstate: the state was saved by {} {}, not by this FMU",
@@ -568,10 +605,18 @@ pub unsafe extern "C" fn get_directional_derivative<M: Model>(
     dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
     guarded::<M>(c, "fmi2GetDirectionalDerivative", mask::GET, |inst| {
-        let unknown = arr(unknown, n_unknown, "fmi2GetDirectionalDerivative: vUnknown_ref")?;
+        let unknown = arr(
+            unknown,
+            n_unknown,
+            "fmi2GetDirectionalDerivative: vUnknown_ref",
+        )?;
         let known = arr(known, n_known, "fmi2GetDirectionalDerivative: vKnown_ref")?;
         let dv_known = arr(dv_known, n_known, "fmi2GetDirectionalDerivative: dvKnown")?;
-        let dv_unknown = arr_mut(dv_unknown, n_unknown, "fmi2GetDirectionalDerivative: dvUnknown")?;
+        let dv_unknown = arr_mut(
+            dv_unknown,
+            n_unknown,
+            "fmi2GetDirectionalDerivative: dvUnknown",
+        )?;
         inst.directional_derivative(unknown, known, dv_known, dv_unknown)
     })
 }
@@ -588,7 +633,10 @@ pub unsafe extern "C" fn enter_event_mode<M: Model>(c: fmi2Component) -> fmi2Sta
 }
 
 /// `fmi2NewDiscreteStates`: exosim models have no discrete states or time events.
-pub unsafe extern "C" fn new_discrete_states<M: Model>(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status {
+pub unsafe extern "C" fn new_discrete_states<M: Model>(
+    c: fmi2Component,
+    info: *mut fmi2EventInfo,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2NewDiscreteStates", mask::EVENT, |inst| {
         inst.check_kind("fmi2NewDiscreteStates", false)?;
         out_ptr(info, "fmi2NewDiscreteStates: eventInfo")?;
@@ -615,8 +663,14 @@ pub unsafe extern "C" fn completed_integrator_step<M: Model>(
 ) -> fmi2Status {
     guarded::<M>(c, "fmi2CompletedIntegratorStep", mask::CT, |inst| {
         inst.check_kind("fmi2CompletedIntegratorStep", false)?;
-        out_ptr(enter_event_mode, "fmi2CompletedIntegratorStep: enterEventMode")?;
-        out_ptr(terminate_simulation, "fmi2CompletedIntegratorStep: terminateSimulation")?;
+        out_ptr(
+            enter_event_mode,
+            "fmi2CompletedIntegratorStep: enterEventMode",
+        )?;
+        out_ptr(
+            terminate_simulation,
+            "fmi2CompletedIntegratorStep: terminateSimulation",
+        )?;
         *enter_event_mode = fmi2False;
         *terminate_simulation = fmi2False;
         Ok(fmi2OK)
@@ -632,7 +686,11 @@ pub unsafe extern "C" fn set_time<M: Model>(c: fmi2Component, t: fmi2Real) -> fm
 }
 
 /// `fmi2SetContinuousStates`.
-pub unsafe extern "C" fn set_continuous_states<M: Model>(c: fmi2Component, x: *const fmi2Real, n: usize) -> fmi2Status {
+pub unsafe extern "C" fn set_continuous_states<M: Model>(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    n: usize,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2SetContinuousStates", mask::CT, |inst| {
         inst.check_kind("fmi2SetContinuousStates", false)?;
         let x = arr(x, n, "fmi2SetContinuousStates: x")?;
@@ -641,7 +699,11 @@ pub unsafe extern "C" fn set_continuous_states<M: Model>(c: fmi2Component, x: *c
 }
 
 /// `fmi2GetDerivatives`.
-pub unsafe extern "C" fn get_derivatives<M: Model>(c: fmi2Component, dx: *mut fmi2Real, n: usize) -> fmi2Status {
+pub unsafe extern "C" fn get_derivatives<M: Model>(
+    c: fmi2Component,
+    dx: *mut fmi2Real,
+    n: usize,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2GetDerivatives", mask::ME_GET, |inst| {
         inst.check_kind("fmi2GetDerivatives", false)?;
         let dx = arr_mut(dx, n, "fmi2GetDerivatives: derivatives")?;
@@ -650,18 +712,28 @@ pub unsafe extern "C" fn get_derivatives<M: Model>(c: fmi2Component, dx: *mut fm
 }
 
 /// `fmi2GetEventIndicators`: exosim models have none.
-pub unsafe extern "C" fn get_event_indicators<M: Model>(c: fmi2Component, _z: *mut fmi2Real, n: usize) -> fmi2Status {
+pub unsafe extern "C" fn get_event_indicators<M: Model>(
+    c: fmi2Component,
+    _z: *mut fmi2Real,
+    n: usize,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2GetEventIndicators", mask::ME_GET, |inst| {
         inst.check_kind("fmi2GetEventIndicators", false)?;
         if n != 0 {
-            return Err(format!("fmi2GetEventIndicators: ni = {n}, but the model has 0 event indicators"));
+            return Err(format!(
+                "fmi2GetEventIndicators: ni = {n}, but the model has 0 event indicators"
+            ));
         }
         Ok(fmi2OK)
     })
 }
 
 /// `fmi2GetContinuousStates`.
-pub unsafe extern "C" fn get_continuous_states<M: Model>(c: fmi2Component, x: *mut fmi2Real, n: usize) -> fmi2Status {
+pub unsafe extern "C" fn get_continuous_states<M: Model>(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    n: usize,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2GetContinuousStates", mask::ME_GET, |inst| {
         inst.check_kind("fmi2GetContinuousStates", false)?;
         let x = arr_mut(x, n, "fmi2GetContinuousStates: x")?;
@@ -675,11 +747,16 @@ pub unsafe extern "C" fn get_nominals_of_continuous_states<M: Model>(
     x: *mut fmi2Real,
     n: usize,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2GetNominalsOfContinuousStates", mask::NOMINALS, |inst| {
-        inst.check_kind("fmi2GetNominalsOfContinuousStates", false)?;
-        let x = arr_mut(x, n, "fmi2GetNominalsOfContinuousStates: x_nominal")?;
-        inst.get_nominals(x)
-    })
+    guarded::<M>(
+        c,
+        "fmi2GetNominalsOfContinuousStates",
+        mask::NOMINALS,
+        |inst| {
+            inst.check_kind("fmi2GetNominalsOfContinuousStates", false)?;
+            let x = arr_mut(x, n, "fmi2GetNominalsOfContinuousStates: x_nominal")?;
+            inst.get_nominals(x)
+        },
+    )
 }
 
 // ---- Co-Simulation ----
@@ -729,7 +806,10 @@ pub unsafe extern "C" fn do_step<M: Model>(
 pub unsafe extern "C" fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
     guarded::<M>(c, "fmi2CancelStep", mask::ANY, |inst| {
         inst.check_kind("fmi2CancelStep", true)?;
-        Err("fmi2CancelStep: Illegal call sequence (steps are synchronous; none is in progress)".into())
+        Err(
+            "fmi2CancelStep: Illegal call sequence (steps are synchronous; none is in progress)"
+                .into(),
+        )
     })
 }
 
@@ -744,7 +824,11 @@ fn status_kind(function: &str, kind: c_int) -> Result<fmi2StatusKind, String> {
 }
 
 /// `fmi2GetStatus` (fmi2DoStepStatus: status of the last step).
-pub unsafe extern "C" fn get_status<M: Model>(c: fmi2Component, kind: c_int, value: *mut fmi2Status) -> fmi2Status {
+pub unsafe extern "C" fn get_status<M: Model>(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut fmi2Status,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2GetStatus", mask::STATUS, |inst| {
         inst.check_kind("fmi2GetStatus", true)?;
         out_ptr(value, "fmi2GetStatus: value")?;
@@ -759,7 +843,11 @@ pub unsafe extern "C" fn get_status<M: Model>(c: fmi2Component, kind: c_int, val
 }
 
 /// `fmi2GetRealStatus` (fmi2LastSuccessfulTime).
-pub unsafe extern "C" fn get_real_status<M: Model>(c: fmi2Component, kind: c_int, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn get_real_status<M: Model>(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2GetRealStatus", mask::STATUS, |inst| {
         inst.check_kind("fmi2GetRealStatus", true)?;
         out_ptr(value, "fmi2GetRealStatus: value")?;
@@ -774,7 +862,11 @@ pub unsafe extern "C" fn get_real_status<M: Model>(c: fmi2Component, kind: c_int
 }
 
 /// `fmi2GetIntegerStatus`: no Integer status is defined by FMI 2.0.
-pub unsafe extern "C" fn get_integer_status<M: Model>(c: fmi2Component, kind: c_int, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn get_integer_status<M: Model>(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2GetIntegerStatus", mask::STATUS, |inst| {
         inst.check_kind("fmi2GetIntegerStatus", true)?;
         out_ptr(value, "fmi2GetIntegerStatus: value")?;
@@ -784,7 +876,11 @@ pub unsafe extern "C" fn get_integer_status<M: Model>(c: fmi2Component, kind: c_
 }
 
 /// `fmi2GetBooleanStatus` (fmi2Terminated: exosim FMUs never ask to stop).
-pub unsafe extern "C" fn get_boolean_status<M: Model>(c: fmi2Component, kind: c_int, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn get_boolean_status<M: Model>(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2GetBooleanStatus", mask::STATUS, |inst| {
         inst.check_kind("fmi2GetBooleanStatus", true)?;
         out_ptr(value, "fmi2GetBooleanStatus: value")?;
@@ -799,7 +895,11 @@ pub unsafe extern "C" fn get_boolean_status<M: Model>(c: fmi2Component, kind: c_
 }
 
 /// `fmi2GetStringStatus` (fmi2PendingStatus: never pending).
-pub unsafe extern "C" fn get_string_status<M: Model>(c: fmi2Component, kind: c_int, value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn get_string_status<M: Model>(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut fmi2String,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2GetStringStatus", mask::STATUS, |inst| {
         inst.check_kind("fmi2GetStringStatus", true)?;
         out_ptr(value, "fmi2GetStringStatus: value")?;

@@ -384,10 +384,12 @@ impl<M: Model> Instance<M> {
             }
             (Causality::Parameter, _) => before_init,
             (Causality::Output | Causality::Local, _) => {
-                matches!(v.effective_initial(), Some(Initial::Exact | Initial::Approx))
-                    && (mode == Instantiated
-                        || (mode == InitializationMode
-                            && v.effective_initial() == Some(Initial::Exact)))
+                matches!(
+                    v.effective_initial(),
+                    Some(Initial::Exact | Initial::Approx)
+                ) && (mode == Instantiated
+                    || (mode == InitializationMode
+                        && v.effective_initial() == Some(Initial::Exact)))
             }
             (Causality::CalculatedParameter, _) => false,
         };
@@ -415,7 +417,8 @@ impl<M: Model> Instance<M> {
         for (&vr, &value) in vrs.iter().zip(values) {
             let v = self.expect_kind("fmi2SetReal", vr, VariableType::Real)?;
             self.check_settable("fmi2SetReal", v)?;
-            v.check_range(value).map_err(|e| format!("fmi2SetReal: {e}"))?;
+            v.check_range(value)
+                .map_err(|e| format!("fmi2SetReal: {e}"))?;
         }
         for (&vr, &value) in vrs.iter().zip(values) {
             if self.is_tolerance(vr) {
@@ -460,12 +463,19 @@ impl<M: Model> Instance<M> {
     }
 
     /// `fmi2SetupExperiment`.
-    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Outcome {
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Outcome {
         if !start.is_finite() {
-            return Err(format!("fmi2SetupExperiment: startTime = {start} is not finite"));
+            return Err(format!(
+                "fmi2SetupExperiment: startTime = {start} is not finite"
+            ));
         }
         if let Some(stop) = stop {
-            if !(stop >= start) {
+            if stop.is_nan() || stop < start {
                 return Err(format!(
                     "fmi2SetupExperiment: stopTime = {stop} is before startTime = {start}"
                 ));
@@ -704,7 +714,10 @@ impl<M: Model> Instance<M> {
                 .state_index
                 .or_else(|| inputs.iter().position(|&i| i == vr).map(|i| n + i));
             cols.push(col.ok_or_else(|| {
-                format!("{F}: known {} (value reference {vr}) is neither a state nor a Real input", v.name)
+                format!(
+                    "{F}: known {} (value reference {vr}) is neither a state nor a Real input",
+                    v.name
+                )
             })?);
         }
         if let Some(bad) = dv_known.iter().find(|v| !v.is_finite()) {

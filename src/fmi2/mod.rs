@@ -17,7 +17,10 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
         "Refused calls and failures (always logged, whatever loggingOn says)",
     ),
     ("logStatusWarning", "Warnings"),
-    ("logStatusFatal", "Fatal errors, e.g. a caught panic (always logged)"),
+    (
+        "logStatusFatal",
+        "Fatal errors, e.g. a caught panic (always logged)",
+    ),
     ("logCalls", "Every FMI function call with its arguments"),
     (
         "logSolver",
@@ -96,9 +99,9 @@ macro_rules! export_fmi2 {
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         mod __exosim_fmi2_exports {
             use super::*;
+            use ::std::ffi::{c_char, c_int};
             use $crate::fmi2::abi::*;
             use $crate::fmi2::export as x;
-            use ::std::ffi::{c_char, c_int};
             type M = $model;
 
             #[no_mangle]
@@ -111,14 +114,22 @@ macro_rules! export_fmi2 {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetDebugLogging(
-                c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String,
+                c: fmi2Component,
+                on: fmi2Boolean,
+                n: usize,
+                cats: *const fmi2String,
             ) -> fmi2Status {
                 x::set_debug_logging::<M>(c, on, n, cats)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Instantiate(
-                name: fmi2String, kind: c_int, guid: fmi2String, resources: fmi2String,
-                functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging_on: fmi2Boolean,
+                name: fmi2String,
+                kind: c_int,
+                guid: fmi2String,
+                resources: fmi2String,
+                functions: *const fmi2CallbackFunctions,
+                visible: fmi2Boolean,
+                logging_on: fmi2Boolean,
             ) -> fmi2Component {
                 x::instantiate::<M>(name, kind, guid, resources, functions, visible, logging_on)
             }
@@ -128,8 +139,12 @@ macro_rules! export_fmi2 {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetupExperiment(
-                c: fmi2Component, tol_defined: fmi2Boolean, tol: fmi2Real, start: fmi2Real,
-                stop_defined: fmi2Boolean, stop: fmi2Real,
+                c: fmi2Component,
+                tol_defined: fmi2Boolean,
+                tol: fmi2Real,
+                start: fmi2Real,
+                stop_defined: fmi2Boolean,
+                stop: fmi2Real,
             ) -> fmi2Status {
                 x::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop)
             }
@@ -151,96 +166,146 @@ macro_rules! export_fmi2 {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetReal(
-                c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real,
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Real,
             ) -> fmi2Status {
                 x::get_real::<M>(c, vr, n, v)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetInteger(
-                c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer,
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Integer,
             ) -> fmi2Status {
                 x::get_integer::<M>(c, vr, n, v)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetBoolean(
-                c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean,
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Boolean,
             ) -> fmi2Status {
                 x::get_boolean::<M>(c, vr, n, v)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetString(
-                c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String,
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2String,
             ) -> fmi2Status {
                 x::get_string::<M>(c, vr, n, v)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetReal(
-                c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real,
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Real,
             ) -> fmi2Status {
                 x::set_real::<M>(c, vr, n, v)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetInteger(
-                c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer,
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Integer,
             ) -> fmi2Status {
                 x::set_integer::<M>(c, vr, n, v)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetBoolean(
-                c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean,
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Boolean,
             ) -> fmi2Status {
                 x::set_boolean::<M>(c, vr, n, v)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetString(
-                c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String,
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2String,
             ) -> fmi2Status {
                 x::set_string::<M>(c, vr, n, v)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
                 x::get_fmu_state::<M>(c, s)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+            ) -> fmi2Status {
                 x::set_fmu_state::<M>(c, s)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
                 x::free_fmu_state::<M>(c, s)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-                c: fmi2Component, s: fmi2FMUstate, size: *mut usize,
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                size: *mut usize,
             ) -> fmi2Status {
                 x::serialized_fmu_state_size::<M>(c, s, size)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(
-                c: fmi2Component, s: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize,
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                bytes: *mut fmi2Byte,
+                size: usize,
             ) -> fmi2Status {
                 x::serialize_fmu_state::<M>(c, s, bytes, size)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-                c: fmi2Component, bytes: *const fmi2Byte, size: usize, s: *mut fmi2FMUstate,
+                c: fmi2Component,
+                bytes: *const fmi2Byte,
+                size: usize,
+                s: *mut fmi2FMUstate,
             ) -> fmi2Status {
                 x::deserialize_fmu_state::<M>(c, bytes, size, s)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: fmi2Component, unknown: *const fmi2ValueReference, n_unknown: usize,
-                known: *const fmi2ValueReference, n_known: usize, dv_known: *const fmi2Real,
+                c: fmi2Component,
+                unknown: *const fmi2ValueReference,
+                n_unknown: usize,
+                known: *const fmi2ValueReference,
+                n_known: usize,
+                dv_known: *const fmi2Real,
                 dv_unknown: *mut fmi2Real,
             ) -> fmi2Status {
-                x::get_directional_derivative::<M>(c, unknown, n_unknown, known, n_known, dv_known, dv_unknown)
+                x::get_directional_derivative::<M>(
+                    c, unknown, n_unknown, known, n_known, dv_known, dv_unknown,
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
                 x::enter_event_mode::<M>(c)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: fmi2Component,
+                info: *mut fmi2EventInfo,
+            ) -> fmi2Status {
                 x::new_discrete_states::<M>(c, info)
             }
             #[no_mangle]
@@ -249,7 +314,9 @@ macro_rules! export_fmi2 {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
-                c: fmi2Component, no_prior: fmi2Boolean, enter_event: *mut fmi2Boolean,
+                c: fmi2Component,
+                no_prior: fmi2Boolean,
+                enter_event: *mut fmi2Boolean,
                 terminate: *mut fmi2Boolean,
             ) -> fmi2Status {
                 x::completed_integrator_step::<M>(c, no_prior, enter_event, terminate)
@@ -259,44 +326,71 @@ macro_rules! export_fmi2 {
                 x::set_time::<M>(c, t)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, xs: *const fmi2Real, n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: fmi2Component,
+                xs: *const fmi2Real,
+                n: usize,
+            ) -> fmi2Status {
                 x::set_continuous_states::<M>(c, xs, n)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, dx: *mut fmi2Real, n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: fmi2Component,
+                dx: *mut fmi2Real,
+                n: usize,
+            ) -> fmi2Status {
                 x::get_derivatives::<M>(c, dx, n)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, z: *mut fmi2Real, n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: fmi2Component,
+                z: *mut fmi2Real,
+                n: usize,
+            ) -> fmi2Status {
                 x::get_event_indicators::<M>(c, z, n)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, xs: *mut fmi2Real, n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: fmi2Component,
+                xs: *mut fmi2Real,
+                n: usize,
+            ) -> fmi2Status {
                 x::get_continuous_states::<M>(c, xs, n)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
-                c: fmi2Component, xs: *mut fmi2Real, n: usize,
+                c: fmi2Component,
+                xs: *mut fmi2Real,
+                n: usize,
             ) -> fmi2Status {
                 x::get_nominals_of_continuous_states::<M>(c, xs, n)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: fmi2Component, vr: *const fmi2ValueReference, n: usize, order: *const fmi2Integer,
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                order: *const fmi2Integer,
                 v: *const fmi2Real,
             ) -> fmi2Status {
                 x::set_real_input_derivatives::<M>(c, vr, n, order, v)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-                c: fmi2Component, vr: *const fmi2ValueReference, n: usize, order: *const fmi2Integer,
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                order: *const fmi2Integer,
                 v: *mut fmi2Real,
             ) -> fmi2Status {
                 x::get_real_output_derivatives::<M>(c, vr, n, order, v)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DoStep(
-                c: fmi2Component, t: fmi2Real, h: fmi2Real, no_prior: fmi2Boolean,
+                c: fmi2Component,
+                t: fmi2Real,
+                h: fmi2Real,
+                no_prior: fmi2Boolean,
             ) -> fmi2Status {
                 x::do_step::<M>(c, t, h, no_prior)
             }
@@ -305,23 +399,43 @@ macro_rules! export_fmi2 {
                 x::cancel_step::<M>(c)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, kind: c_int, v: *mut fmi2Status) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                kind: c_int,
+                v: *mut fmi2Status,
+            ) -> fmi2Status {
                 x::get_status::<M>(c, kind, v)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, kind: c_int, v: *mut fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                kind: c_int,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
                 x::get_real_status::<M>(c, kind, v)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, kind: c_int, v: *mut fmi2Integer) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                kind: c_int,
+                v: *mut fmi2Integer,
+            ) -> fmi2Status {
                 x::get_integer_status::<M>(c, kind, v)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, kind: c_int, v: *mut fmi2Boolean) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                kind: c_int,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
                 x::get_boolean_status::<M>(c, kind, v)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, kind: c_int, v: *mut fmi2String) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                kind: c_int,
+                v: *mut fmi2String,
+            ) -> fmi2Status {
                 x::get_string_status::<M>(c, kind, v)
             }
         }

@@ -61,7 +61,10 @@ unsafe extern "C" fn receive(
         message: text(message),
     };
     if sink.echo {
-        eprintln!("[{}] {} {}: {}", record.instance, record.status, record.category, record.message);
+        eprintln!(
+            "[{}] {} {}: {}",
+            record.instance, record.status, record.category, record.message
+        );
     }
     if let Ok(mut r) = sink.records.lock() {
         r.push(record);
@@ -106,6 +109,9 @@ impl LogSink {
 
     /// Takes the messages collected so far.
     pub fn take(&self) -> Vec<LogRecord> {
-        self.records.lock().map(|mut r| std::mem::take(&mut *r)).unwrap_or_default()
+        self.records
+            .lock()
+            .map(|mut r| std::mem::take(&mut *r))
+            .unwrap_or_default()
     }
 }

@@ -330,7 +330,10 @@ pub fn jacobian_fd<M: Model>(model: &M, time: f64) -> Jacobian {
     for col in 0..n + inputs.len() {
         let mut m = model.clone();
         let (value, nominal) = if col < n {
-            (x[col], M::VARIABLES[M::STATE_VRS[col] as usize].nominal_or_one())
+            (
+                x[col],
+                M::VARIABLES[M::STATE_VRS[col] as usize].nominal_or_one(),
+            )
         } else {
             let vr = inputs[col - n];
             (

@@ -159,7 +159,12 @@ pub fn integrate_with<M: Model>(
     Ok(report)
 }
 
-fn run<'a, Eqn, S>(mut solver: S, t0: f64, t1: f64, h0: f64) -> Result<(Vec<f64>, StepReport), String>
+fn run<'a, Eqn, S>(
+    mut solver: S,
+    t0: f64,
+    t1: f64,
+    h0: f64,
+) -> Result<(Vec<f64>, StepReport), String>
 where
     Eqn: OdeEquations<T = f64, V = NalgebraVec<f64>> + 'a,
     S: OdeSolverMethod<'a, Eqn>,

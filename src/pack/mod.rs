@@ -79,16 +79,24 @@ pub fn check_declaration(vars: &[Variable]) -> Result<(), String> {
     let mut problems = Vec::new();
     for (i, v) in vars.iter().enumerate() {
         if v.value_reference as usize != i {
-            problems.push(format!("{}: value reference {} is not its index {i}", v.name, v.value_reference));
+            problems.push(format!(
+                "{}: value reference {} is not its index {i}",
+                v.name, v.value_reference
+            ));
         }
         if vars[..i].iter().any(|o| o.name == v.name) {
             problems.push(format!("{}: declared twice", v.name));
         }
         for u in [v.unit, v.display_unit].into_iter().flatten() {
             let known = units::unit(u).is_some()
-                || v.unit.and_then(units::unit).is_some_and(|un| un.display.iter().any(|d| d.name == u));
+                || v.unit
+                    .and_then(units::unit)
+                    .is_some_and(|un| un.display.iter().any(|d| d.name == u));
             if !known {
-                problems.push(format!("{}: unit or display unit \"{u}\" is not in exosim::model::units", v.name));
+                problems.push(format!(
+                    "{}: unit or display unit \"{u}\" is not in exosim::model::units",
+                    v.name
+                ));
             }
         }
         let initial = v.effective_initial();
@@ -98,7 +106,10 @@ pub fn check_declaration(vars: &[Variable]) -> Result<(), String> {
             problems.push(format!("{}: needs a start value", v.name));
         }
         if initial == Some(Initial::Calculated) && v.start.is_some() {
-            problems.push(format!("{}: initial=\"calculated\" must not have a start value", v.name));
+            problems.push(format!(
+                "{}: initial=\"calculated\" must not have a start value",
+                v.name
+            ));
         }
         if v.kind != VariableType::Real && v.variability == crate::model::Variability::Continuous {
             problems.push(format!("{}: only Real variables can be continuous", v.name));
@@ -119,8 +130,13 @@ pub fn check_declaration(vars: &[Variable]) -> Result<(), String> {
             }
         }
         for d in v.depends_on.unwrap_or(&[]) {
-            if !vars.iter().any(|o| o.name == *d && (o.causality == Causality::Input || o.state_index.is_some())) {
-                problems.push(format!("{}: depends on \"{d}\", which is no input or state", v.name));
+            if !vars.iter().any(|o| {
+                o.name == *d && (o.causality == Causality::Input || o.state_index.is_some())
+            }) {
+                problems.push(format!(
+                    "{}: depends on \"{d}\", which is no input or state",
+                    v.name
+                ));
             }
         }
     }
@@ -170,7 +186,10 @@ pub fn model_description<M: Model>() -> Result<String, String> {
             ("modelName", info.name.into()),
             ("guid", fmi2::guid::<M>()),
             ("description", info.description.into()),
-            ("generationTool", format!("exosim {}", env!("CARGO_PKG_VERSION"))),
+            (
+                "generationTool",
+                format!("exosim {}", env!("CARGO_PKG_VERSION")),
+            ),
             ("variableNamingConvention", "structured".into()),
             ("numberOfEventIndicators", "0".into()),
         ],
@@ -228,7 +247,10 @@ pub fn model_description<M: Model>() -> Result<String, String> {
         empty(
             &mut w,
             "Category",
-            &[("name", name.to_string()), ("description", description.to_string())],
+            &[
+                ("name", name.to_string()),
+                ("description", description.to_string()),
+            ],
         );
     }
     close(&mut w, "LogCategories");
@@ -260,8 +282,11 @@ pub fn model_description<M: Model>() -> Result<String, String> {
         if let Some(init) = v.initial {
             a.push(("initial", initial_name(init).into()));
         }
-        w.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(" index {} ", i + 1))))
-            .expect("writing to memory");
+        w.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(
+            " index {} ",
+            i + 1
+        ))))
+        .expect("writing to memory");
         open(&mut w, "ScalarVariable", &a);
         let mut t: Vec<(&str, String)> = Vec::new();
         if v.kind == VariableType::Real {
@@ -286,7 +311,13 @@ pub fn model_description<M: Model>() -> Result<String, String> {
             t.push(("derivative", (d + 1).to_string()));
         }
         if v.kind != VariableType::Boolean {
-            let fmt = |x: f64| if v.kind == VariableType::Integer { (x as i64).to_string() } else { num(x) };
+            let fmt = |x: f64| {
+                if v.kind == VariableType::Integer {
+                    (x as i64).to_string()
+                } else {
+                    num(x)
+                }
+            };
             if let Some(m) = v.min {
                 t.push(("min", fmt(m)));
             }
@@ -322,7 +353,13 @@ pub fn model_description<M: Model>() -> Result<String, String> {
             if let Some(deps) = v.depends_on {
                 let mut idx: Vec<usize> = deps.iter().filter_map(|d| index_of(d)).collect();
                 idx.sort();
-                a.push(("dependencies", idx.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(" ")));
+                a.push((
+                    "dependencies",
+                    idx.iter()
+                        .map(|x| x.to_string())
+                        .collect::<Vec<_>>()
+                        .join(" "),
+                ));
                 a.push(("dependenciesKind", vec!["dependent"; idx.len()].join(" ")));
             }
             empty(&mut w, "Unknown", &a);
@@ -346,7 +383,10 @@ pub fn model_description<M: Model>() -> Result<String, String> {
         .iter()
         .enumerate()
         .filter(|(_, v)| {
-            let calc = matches!(v.effective_initial(), Some(Initial::Approx | Initial::Calculated));
+            let calc = matches!(
+                v.effective_initial(),
+                Some(Initial::Approx | Initial::Calculated)
+            );
             (v.causality == Causality::Output && calc)
                 || v.causality == Causality::CalculatedParameter
                 || ((v.state_index.is_some() || v.derivative_of.is_some()) && calc)
@@ -404,7 +444,11 @@ fn rows<M: Model>() -> Vec<[String; 7]> {
 /// The interface of model `M` as a Markdown table (for the README).
 pub fn interface_table<M: Model>() -> String {
     let mut s = String::new();
-    writeln!(s, "| name | causality | type | unit | start | range | description |").ok();
+    writeln!(
+        s,
+        "| name | causality | type | unit | start | range | description |"
+    )
+    .ok();
     writeln!(s, "|---|---|---|---|---|---|---|").ok();
     for r in rows::<M>() {
         let cells: Vec<String> = r.iter().map(|c| c.replace('|', "\\|")).collect();
@@ -445,7 +489,10 @@ pub fn documentation<M: Model>() -> String {
     .ok();
     writeln!(s, "<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>causality</th><th>type</th><th>unit</th><th>start</th><th>range</th><th>description</th></tr>").ok();
     for r in rows::<M>() {
-        let cells: Vec<String> = r.iter().map(|c| format!("<td>{}</td>", escape(c.as_str()))).collect();
+        let cells: Vec<String> = r
+            .iter()
+            .map(|c| format!("<td>{}</td>", escape(c.as_str())))
+            .collect();
         writeln!(s, "<tr>{}</tr>", cells.concat()).ok();
     }
     writeln!(s, "</table>\n</body>\n</html>").ok();
@@ -459,9 +506,11 @@ pub fn write_fmu(spec: &FmuSpec, shared_library: &Path, out_dir: &Path) -> Resul
     let html = (spec.documentation)();
     let binary = std::fs::read(shared_library)
         .map_err(|e| format!("cannot read {}: {e}", shared_library.display()))?;
-    std::fs::create_dir_all(out_dir).map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
+    std::fs::create_dir_all(out_dir)
+        .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     let path = out_dir.join(format!("{}.fmu", spec.model_name));
-    let file = std::fs::File::create(&path).map_err(|e| format!("cannot create {}: {e}", path.display()))?;
+    let file = std::fs::File::create(&path)
+        .map_err(|e| format!("cannot create {}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
@@ -476,6 +525,7 @@ pub fn write_fmu(spec: &FmuSpec, shared_library: &Path, out_dir: &Path) -> Resul
             .and_then(|_| zip.write_all(data).map_err(Into::into))
             .map_err(|e| format!("cannot write {name} into {}: {e}", path.display()))?;
     }
-    zip.finish().map_err(|e| format!("cannot finish {}: {e}", path.display()))?;
+    zip.finish()
+        .map_err(|e| format!("cannot finish {}: {e}", path.display()))?;
     Ok(path)
 }

@@ -42,26 +42,47 @@ impl<M: Model> Fmu<M> {
             )
         };
         assert!(!c.is_null(), "instantiate failed: {:?}", log.take());
-        Self { c, log, _m: Default::default() }
+        Self {
+            c,
+            log,
+            _m: Default::default(),
+        }
     }
 
     /// Instantiate, setup (start 0, no stop time), parameters, initialize.
     pub fn initialized(co_simulation: bool, params: &[(&str, f64)], ints: &[(&str, i32)]) -> Self {
         let f = Self::new("test", co_simulation);
         assert_eq!(f.setup(0.0, None), fmi2Status::fmi2OK);
-        assert_eq!(unsafe { x::enter_initialization_mode::<M>(f.c) }, fmi2Status::fmi2OK);
+        assert_eq!(
+            unsafe { x::enter_initialization_mode::<M>(f.c) },
+            fmi2Status::fmi2OK
+        );
         for (n, v) in params {
             assert_eq!(f.set(n, *v), fmi2Status::fmi2OK, "{n}: {:?}", f.log.take());
         }
         for (n, v) in ints {
-            assert_eq!(f.set_int(n, *v), fmi2Status::fmi2OK, "{n}: {:?}", f.log.take());
+            assert_eq!(
+                f.set_int(n, *v),
+                fmi2Status::fmi2OK,
+                "{n}: {:?}",
+                f.log.take()
+            );
         }
         assert_eq!(f.exit_init(), fmi2Status::fmi2OK, "{:?}", f.log.take());
         f
     }
 
     pub fn setup(&self, start: f64, stop: Option<f64>) -> fmi2Status {
-        unsafe { x::setup_experiment::<M>(self.c, 0, 0.0, start, stop.is_some() as i32, stop.unwrap_or(0.0)) }
+        unsafe {
+            x::setup_experiment::<M>(
+                self.c,
+                0,
+                0.0,
+                start,
+                stop.is_some() as i32,
+                stop.unwrap_or(0.0),
+            )
+        }
     }
 
     pub fn exit_init(&self) -> fmi2Status {
@@ -107,7 +128,11 @@ impl<M: Model> Fmu<M> {
 
     /// The text of the last message logged (panics when none was).
     pub fn last_message(&self) -> String {
-        self.log.take().pop().map(|r| r.message).expect("a logged message")
+        self.log
+            .take()
+            .pop()
+            .map(|r| r.message)
+            .expect("a logged message")
     }
 }
 

@@ -47,96 +47,211 @@ pub mod init_type {
 #[derive(ModelInterface, Clone, Debug, Serialize, Deserialize)]
 pub struct PidController {
     /// Controller structure: 1 = P, 2 = PI, 3 = PD, 4 = PID.
-    #[var(name = "controllerType", causality = "parameter", start = 4, min = 1, max = 4,
-          description = "Type of controller: 1 = P, 2 = PI, 3 = PD, 4 = PID")]
+    #[var(
+        name = "controllerType",
+        causality = "parameter",
+        start = 4,
+        min = 1,
+        max = 4,
+        description = "Type of controller: 1 = P, 2 = PI, 3 = PD, 4 = PID"
+    )]
     pub controller_type: i32,
     /// Gain [1].
-    #[var(name = "k", causality = "parameter", unit = "1", start = 1.0,
-          description = "Gain of controller, must be non-zero")]
+    #[var(
+        name = "k",
+        causality = "parameter",
+        unit = "1",
+        start = 1.0,
+        description = "Gain of controller, must be non-zero"
+    )]
     pub k: f64,
     /// Integrator time constant [s].
-    #[var(name = "Ti", causality = "parameter", unit = "s", start = 0.5, min = 1e-12,
-          description = "Time constant of the integrator")]
+    #[var(
+        name = "Ti",
+        causality = "parameter",
+        unit = "s",
+        start = 0.5,
+        min = 1e-12,
+        description = "Time constant of the integrator"
+    )]
     pub ti: f64,
     /// Derivative time constant [s].
-    #[var(name = "Td", causality = "parameter", unit = "s", start = 0.1, min = 0.0,
-          description = "Time constant of the derivative block")]
+    #[var(
+        name = "Td",
+        causality = "parameter",
+        unit = "s",
+        start = 0.1,
+        min = 0.0,
+        description = "Time constant of the derivative block"
+    )]
     pub td: f64,
     /// Upper output limit.
-    #[var(name = "yMax", causality = "parameter", unit = "1", start = 1.0,
-          description = "Upper limit of output")]
+    #[var(
+        name = "yMax",
+        causality = "parameter",
+        unit = "1",
+        start = 1.0,
+        description = "Upper limit of output"
+    )]
     pub y_max: f64,
     /// Lower output limit; `-yMax` unless set.
     #[var(name = "yMin", causality = "parameter", unit = "1", start = -1.0,
           description = "Lower limit of output; -yMax when not set")]
     pub y_min: f64,
     /// Setpoint weight of the proportional path.
-    #[var(name = "wp", causality = "parameter", unit = "1", start = 1.0, min = 0.0,
-          description = "Set-point weight for the proportional block (0..1)")]
+    #[var(
+        name = "wp",
+        causality = "parameter",
+        unit = "1",
+        start = 1.0,
+        min = 0.0,
+        description = "Set-point weight for the proportional block (0..1)"
+    )]
     pub wp: f64,
     /// Setpoint weight of the derivative path.
-    #[var(name = "wd", causality = "parameter", unit = "1", start = 0.0, min = 0.0,
-          description = "Set-point weight for the derivative block (0..1)")]
+    #[var(
+        name = "wd",
+        causality = "parameter",
+        unit = "1",
+        start = 0.0,
+        min = 0.0,
+        description = "Set-point weight for the derivative block (0..1)"
+    )]
     pub wd: f64,
     /// Anti-windup factor: tracking time constant is `Ni*Ti`.
-    #[var(name = "Ni", causality = "parameter", unit = "1", start = 0.9, min = 1e-12,
-          description = "Ni*Ti is the time constant of the anti-windup compensation")]
+    #[var(
+        name = "Ni",
+        causality = "parameter",
+        unit = "1",
+        start = 0.9,
+        min = 1e-12,
+        description = "Ni*Ti is the time constant of the anti-windup compensation"
+    )]
     pub ni: f64,
     /// Derivative filter factor: filter time constant is `Td/Nd`.
-    #[var(name = "Nd", causality = "parameter", unit = "1", start = 10.0, min = 1e-12,
-          description = "The higher Nd, the more ideal the derivative block")]
+    #[var(
+        name = "Nd",
+        causality = "parameter",
+        unit = "1",
+        start = 10.0,
+        min = 1e-12,
+        description = "The higher Nd, the more ideal the derivative block"
+    )]
     pub nd: f64,
     /// Whether `u_ff` is added.
-    #[var(name = "withFeedForward", causality = "parameter", start = false,
-          description = "Use the feed-forward input u_ff")]
+    #[var(
+        name = "withFeedForward",
+        causality = "parameter",
+        start = false,
+        description = "Use the feed-forward input u_ff"
+    )]
     pub with_feed_forward: bool,
     /// Feed-forward gain.
-    #[var(name = "kFF", causality = "parameter", unit = "1", start = 1.0,
-          description = "Gain of the feed-forward input")]
+    #[var(
+        name = "kFF",
+        causality = "parameter",
+        unit = "1",
+        start = 1.0,
+        description = "Gain of the feed-forward input"
+    )]
     pub k_ff: f64,
     /// Initialization: 1 = NoInit, 2 = SteadyState, 3 = InitialState, 4 = InitialOutput.
-    #[var(name = "initType", causality = "parameter", start = 3, min = 1, max = 4,
-          description = "Initialization: 1 = NoInit, 2 = SteadyState, 3 = InitialState, 4 = InitialOutput")]
+    #[var(
+        name = "initType",
+        causality = "parameter",
+        start = 3,
+        min = 1,
+        max = 4,
+        description = "Initialization: 1 = NoInit, 2 = SteadyState, 3 = InitialState, 4 = InitialOutput"
+    )]
     pub init_type: i32,
     /// Initial integrator state.
-    #[var(name = "xi_start", causality = "parameter", unit = "1", start = 0.0,
-          description = "Initial or guess value of the integrator state x_i")]
+    #[var(
+        name = "xi_start",
+        causality = "parameter",
+        unit = "1",
+        start = 0.0,
+        description = "Initial or guess value of the integrator state x_i"
+    )]
     pub xi_start: f64,
     /// Initial derivative filter state.
-    #[var(name = "xd_start", causality = "parameter", unit = "1", start = 0.0,
-          description = "Initial or guess value of the derivative filter state x_d")]
+    #[var(
+        name = "xd_start",
+        causality = "parameter",
+        unit = "1",
+        start = 0.0,
+        description = "Initial or guess value of the derivative filter state x_d"
+    )]
     pub xd_start: f64,
     /// Initial output for initType = InitialOutput.
-    #[var(name = "y_start", causality = "parameter", unit = "1", start = 0.0,
-          description = "Initial value of the output (initType = InitialOutput)")]
+    #[var(
+        name = "y_start",
+        causality = "parameter",
+        unit = "1",
+        start = 0.0,
+        description = "Initial value of the output (initType = InitialOutput)"
+    )]
     pub y_start: f64,
     /// Setpoint.
-    #[var(name = "u_s", causality = "input", unit = "1", start = 0.0,
-          description = "Connector of setpoint input signal")]
+    #[var(
+        name = "u_s",
+        causality = "input",
+        unit = "1",
+        start = 0.0,
+        description = "Connector of setpoint input signal"
+    )]
     pub u_s: f64,
     /// Measurement.
-    #[var(name = "u_m", causality = "input", unit = "1", start = 0.0,
-          description = "Connector of measurement input signal")]
+    #[var(
+        name = "u_m",
+        causality = "input",
+        unit = "1",
+        start = 0.0,
+        description = "Connector of measurement input signal"
+    )]
     pub u_m: f64,
     /// Feed-forward input.
-    #[var(name = "u_ff", causality = "input", unit = "1", start = 0.0,
-          description = "Optional connector of feed-forward input signal")]
+    #[var(
+        name = "u_ff",
+        causality = "input",
+        unit = "1",
+        start = 0.0,
+        description = "Optional connector of feed-forward input signal"
+    )]
     pub u_ff: f64,
     /// Controller output (limited).
-    #[var(name = "y", causality = "output", unit = "1", depends = "u_s u_m u_ff x_i x_d",
-          description = "Connector of actuator output signal")]
+    #[var(
+        name = "y",
+        causality = "output",
+        unit = "1",
+        depends = "u_s u_m u_ff x_i x_d",
+        description = "Connector of actuator output signal"
+    )]
     pub y: f64,
     /// Controller output before the limiter.
-    #[var(name = "y_unlimited", causality = "output", unit = "1", depends = "u_s u_m u_ff x_i x_d",
-          description = "Controller output before the limiter (includes feed-forward)")]
+    #[var(
+        name = "y_unlimited",
+        causality = "output",
+        unit = "1",
+        depends = "u_s u_m u_ff x_i x_d",
+        description = "Controller output before the limiter (includes feed-forward)"
+    )]
     pub y_unlimited: f64,
     /// Integrator state.
-    #[var(name = "x_i", state, initial = "calculated",
-          description = "State of the integrator (output of the I block before the gain k)")]
+    #[var(
+        name = "x_i",
+        state,
+        initial = "calculated",
+        description = "State of the integrator (output of the I block before the gain k)"
+    )]
     pub x_i: f64,
     /// Derivative filter state.
-    #[var(name = "x_d", state, initial = "calculated",
-          description = "State of the derivative filter")]
+    #[var(
+        name = "x_d",
+        state,
+        initial = "calculated",
+        description = "State of the derivative filter"
+    )]
     pub x_d: f64,
     /// Whether the user set `yMin` (otherwise it follows `-yMax`).
     y_min_given: bool,
@@ -151,11 +266,17 @@ struct Eval {
 
 impl PidController {
     fn with_i(&self) -> bool {
-        matches!(self.controller_type, controller_type::PI | controller_type::PID)
+        matches!(
+            self.controller_type,
+            controller_type::PI | controller_type::PID
+        )
     }
 
     fn with_d(&self) -> bool {
-        matches!(self.controller_type, controller_type::PD | controller_type::PID) && self.td > 0.0
+        matches!(
+            self.controller_type,
+            controller_type::PD | controller_type::PID
+        ) && self.td > 0.0
     }
 
     fn t_filter(&self) -> f64 {
@@ -262,7 +383,8 @@ impl Model for PidController {
                             self.y_min_effective()
                         };
                         let v = limit + self.k * self.ni * e;
-                        self.x_i = (v - self.ff()) / self.k - (self.wp * self.u_s - self.u_m) - self.v_d();
+                        self.x_i =
+                            (v - self.ff()) / self.k - (self.wp * self.u_s - self.u_m) - self.v_d();
                     }
                 }
             }
@@ -307,7 +429,11 @@ impl Model for PidController {
         let i = if self.with_i() { 1.0 } else { 0.0 };
         let d = if self.with_d() { 1.0 } else { 0.0 };
         let c_d = d * self.td / self.t_filter();
-        let ff = if self.with_feed_forward { self.k_ff } else { 0.0 };
+        let ff = if self.with_feed_forward {
+            self.k_ff
+        } else {
+            0.0
+        };
         let dv = [
             self.k * i,
             -self.k * c_d,
