@@ -54,3 +54,16 @@ fn declaration_errors_are_found() {
         "{e}"
     );
 }
+
+#[test]
+fn readme_interface_tables_are_up_to_date() {
+    let readme = std::fs::read_to_string(exosim_cli::workspace_root().join("README.md")).unwrap();
+    for spec in exosim_cli::FMUS {
+        let table = (spec.interface_table)();
+        assert!(
+            readme.contains(&table),
+            "README.md lacks the current interface table of {}; paste `cargo run -p exosim-cli -- list --tables`",
+            spec.model_name
+        );
+    }
+}
