@@ -6,9 +6,10 @@ use std::process::Command;
 use exosim::pack::{write_fmu, FmuSpec};
 
 /// Every FMU of the library: its crate and its model.
-pub const FMUS: &[FmuSpec] = &[FmuSpec::of::<pid_controller::PidController>(
-    "pid_controller",
-)];
+pub const FMUS: &[FmuSpec] = &[
+    FmuSpec::of::<pid_controller::PidController>("pid_controller"),
+    FmuSpec::of::<hydraulic_cylinder::HydraulicCylinder>("hydraulic_cylinder"),
+];
 
 /// The workspace root (where `Cargo.toml`, `modelDescription/` and `dist/` are).
 pub fn workspace_root() -> PathBuf {
@@ -24,46 +25,58 @@ pub fn find(name: &str) -> Option<&'static FmuSpec> {
         .find(|s| s.model_name == name || s.crate_name == name)
 }
 
-/// Builds the cdylib of `spec` in release mode with its `fmu` feature and returns its path.
-pub fn build_library(spec: &FmuSpec) -> Result<PathBuf, String> {
+/// Builds the cdylibs of `specs` in release mode with their `fmu` feature (one cargo call) and
+/// returns their paths.
+pub fn build_libraries(specs: &[&FmuSpec]) -> Result<Vec<PathBuf>, String> {
     let root = workspace_root();
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let status = Command::new(&cargo)
-        .current_dir(&root)
-        .args([
-            "build",
-            "--release",
-            "--lib",
-            "-p",
-            spec.crate_name,
-            "--features",
-            "fmu",
-        ])
+    let mut cmd = Command::new(&cargo);
+    cmd.current_dir(&root).args(["build", "--release", "--lib"]);
+    let features: Vec<String> = specs
+        .iter()
+        .map(|s| format!("{}/fmu", s.crate_name))
+        .collect();
+    for s in specs {
+        cmd.args(["-p", s.crate_name]);
+    }
+    cmd.args(["--features", &features.join(",")]);
+    let status = cmd
         .status()
         .map_err(|e| format!("cannot run {cargo}: {e}"))?;
     if !status.success() {
-        return Err(format!("building {} failed ({status})", spec.crate_name));
+        return Err(format!("building the FMU libraries failed ({status})"));
     }
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
-    let lib = target
-        .join("release")
-        .join(format!("lib{}.so", spec.crate_name));
-    if !lib.exists() {
-        return Err(format!("the build left no {}", lib.display()));
-    }
-    Ok(lib)
+    specs
+        .iter()
+        .map(|s| {
+            let lib = target
+                .join("release")
+                .join(format!("lib{}.so", s.crate_name));
+            if lib.exists() {
+                Ok(lib)
+            } else {
+                Err(format!("the build left no {}", lib.display()))
+            }
+        })
+        .collect()
 }
 
-/// Writes `modelDescription/<Model>.xml` and `<out_dir>/<Model>.fmu` for `spec`.
-pub fn pack(spec: &FmuSpec, out_dir: &Path) -> Result<PathBuf, String> {
-    let lib = build_library(spec)?;
-    let xml = (spec.model_description)()?;
+/// Builds `specs`, writes `modelDescription/<Model>.xml` and `<out_dir>/<Model>.fmu` for each;
+/// returns the FMU paths.
+pub fn pack(specs: &[&FmuSpec], out_dir: &Path) -> Result<Vec<PathBuf>, String> {
+    let libs = build_libraries(specs)?;
     let md_dir = workspace_root().join("modelDescription");
     std::fs::create_dir_all(&md_dir)
         .map_err(|e| format!("cannot create {}: {e}", md_dir.display()))?;
-    let md = md_dir.join(format!("{}.xml", spec.model_name));
-    std::fs::write(&md, xml).map_err(|e| format!("cannot write {}: {e}", md.display()))?;
-    write_fmu(spec, &lib, out_dir)
+    let mut written = Vec::new();
+    for (spec, lib) in specs.iter().zip(libs) {
+        let xml = (spec.model_description)()?;
+        let md = md_dir.join(format!("{}.xml", spec.model_name));
+        std::fs::write(&md, xml).map_err(|e| format!("cannot write {}: {e}", md.display()))?;
+        written.push(write_fmu(spec, &lib, out_dir)?);
+    }
+    Ok(written)
 }

@@ -58,16 +58,18 @@ fn main() -> ExitCode {
                 }
                 v
             };
-            for spec in specs {
-                match exosim_cli::pack(spec, &out) {
-                    Ok(path) => println!("wrote {}", path.display()),
-                    Err(e) => {
-                        eprintln!("exosim pack: {e}");
-                        return ExitCode::FAILURE;
+            match exosim_cli::pack(&specs, &out) {
+                Ok(paths) => {
+                    for p in paths {
+                        println!("wrote {}", p.display());
                     }
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("exosim pack: {e}");
+                    ExitCode::FAILURE
                 }
             }
-            ExitCode::SUCCESS
         }
         Cmd::List { tables } => {
             for spec in exosim_cli::FMUS {

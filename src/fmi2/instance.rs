@@ -12,12 +12,6 @@ use crate::model::{
     Variability, Variable, VariableType,
 };
 
-/// The integrator's local error control runs this much tighter than the requested relative
-/// tolerance, so that the global error (accumulated over steps, and amplified into outputs such
-/// as a filtered derivative) stays within it. Measured on the PID derivative-kick case (x_d of
-/// 1 - exp(-100 t) over 0.05 s): diffsol ESDIRK34 ends 10-25 times its local tolerance off.
-pub const INTERNAL_TOLERANCE_FACTOR: f64 = 1e-3;
-
 /// States of the FMI 2.0 state machine (one bit each, so a function's allowed set is a mask).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Mode {
@@ -562,7 +556,7 @@ impl<M: Model> Instance<M> {
             &mut self.data.model,
             t,
             end,
-            rtol * INTERNAL_TOLERANCE_FACTOR,
+            super::instance_tolerance(rtol),
             self.data.next_first_step,
         ) {
             Ok(report) => {

@@ -48,6 +48,11 @@ pub const UNITS: &[Unit] = &[
         display: &[du("ms", 1e3)],
     },
     Unit {
+        name: "Hz",
+        base: [0, 0, -1, 0, 0, 0, 0, 0],
+        display: &[],
+    },
+    Unit {
         name: "1/s",
         base: [0, 0, -1, 0, 0, 0, 0, 0],
         display: &[],

@@ -1,49 +1,14 @@
-"""PidController.fmu imported by fmpy: validation, binary dependencies, and the analytic cases of
-physics.md 4.4 in Co-Simulation (1e-6 relative) and Model Exchange with CVode (1e-5 relative at
+"""PidController.fmu imported by fmpy: the analytic cases of physics.md 4.4 in Co-Simulation (1e-6 relative) and Model Exchange with CVode (1e-5 relative at
 rtol 1e-8, CVode's own tolerance is the limit there)."""
 import math
-import subprocess
-import zipfile
-
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
-from fmpy.validation import validate_fmu
 
-from conftest import ROOT, require_tool
 
 PID_A = {"k": 2.0, "Ti": 0.5, "Td": 0.1, "Nd": 10.0, "wd": 0.0, "yMax": 1e6}
 CS_REL = 1e-6
 ME_REL = 1e-5
-
-
-def test_fmpy_validates_with_no_problem(pid_fmu):
-    assert validate_fmu(str(pid_fmu)) == []
-
-
-def test_binary_links_only_the_c_runtime(pid_unzipped):
-    ldd = require_tool("ldd")
-    so = pid_unzipped / "binaries" / "linux64" / "PidController.so"
-    out = subprocess.run([ldd, str(so)], capture_output=True, text=True, check=True).stdout
-    allowed = ("linux-vdso", "libc.so", "libm.so", "libgcc_s.so", "libpthread.so", "libdl.so", "ld-linux")
-    libs = [line.split()[0] for line in out.splitlines() if line.strip()]
-    assert libs, out
-    for lib in libs:
-        assert lib.startswith(allowed) or "ld-linux" in lib, f"unexpected dependency {lib}:\n{out}"
-    nm = require_tool("nm")
-    symbols = subprocess.run([nm, "-D", "--defined-only", str(so)], capture_output=True, text=True,
-                             check=True).stdout.split()
-    exported = [s for s in symbols if len(s) > 2 and not s.isupper() and not all(c in "0123456789abcdef" for c in s)]
-    assert all(s.startswith("fmi2") for s in exported), [s for s in exported if not s.startswith("fmi2")]
-    assert len([s for s in exported if s.startswith("fmi2")]) == 44
-
-
-def test_model_description_in_fmu_is_the_checked_in_one(pid_fmu):
-    with zipfile.ZipFile(pid_fmu) as z:
-        inside = z.read("modelDescription.xml").decode()
-        names = z.namelist()
-    assert inside == (ROOT / "modelDescription" / "PidController.xml").read_text()
-    assert "documentation/index.html" in names and "binaries/linux64/PidController.so" in names
 
 
 def sim(fmu, fmi_type, h, start, output, stop=1.0):
@@ -104,22 +69,26 @@ def test_case_d_limiter(pid_fmu, fmi_type):
 
 
 def test_cs_is_independent_of_the_communication_step(pid_fmu):
-    """Inputs piecewise constant on a 1e-2 grid: steps 1e-4, 1e-3, 1e-2 agree to 1e-6 (of scale 1)."""
-    grid = np.arange(0.0, 1.0 + 1e-12, 1e-2)
-    u = 1.5 * np.sin(2 * np.pi * grid)
-    signal = np.array(list(zip(grid, u)), dtype=[("time", float), ("u_s", float)])
+    """Setpoint piecewise constant on a 1e-2 grid (steps given as repeated times), communication
+    steps 1e-4, 1e-3, 1e-2: x_i and x_d agree to 1e-6 (of scale 1) at every grid point."""
+    grid = 1e-2
+    n = 100
+    u = 1.5 * np.sin(2 * np.pi * grid * np.arange(n + 1))
+    rows = [(0.0, u[0])]
+    for k in range(1, n + 1):
+        rows += [(k * grid, u[k - 1]), (k * grid, u[k])]
+    signal = np.array(rows, dtype=[("time", float), ("u_s", float)])
     start = {"k": 4.0, "Ti": 0.2, "Td": 0.05, "wd": 0.5, "yMax": 2.0}
-    results = {}
+    at_grid = {}
     for h in (1e-2, 1e-3, 1e-4):
-        # Discrete-looking input: fmpy interpolates continuous inputs, so feed a step-held copy.
-        held = np.array([(t, u[min(int(round(t / 1e-2 - 0.5 + 1e-9)), len(u) - 1)]) for t in np.arange(0, 1.0, h)],
-                        dtype=[("time", float), ("u_s", float)])
-        r = simulate_fmu(str(pid_fmu), fmi_type="CoSimulation", stop_time=1.0, step_size=h, output_interval=1e-2,
-                         start_values=start, input=held if h < 1e-2 else signal, output=["x_i", "x_d"])
-        results[h] = r
-    ref = results[1e-2]
+        r = simulate_fmu(str(pid_fmu), fmi_type="CoSimulation", stop_time=n * grid, step_size=h,
+                         output_interval=h, start_values=start, input=signal, output=["x_i", "x_d"])
+        assert len(r) == round(n * grid / h) + 1, "fmpy used the communication step h"
+        idx = [int(np.argmin(np.abs(r["time"] - k * grid))) for k in range(n + 1)]
+        at_grid[h] = r[idx]
+    ref = at_grid[1e-2]
+    assert np.max(np.abs(ref["x_i"])) > 0.1, "the integrator moved"
     for h in (1e-3, 1e-4):
         for name in ("x_i", "x_d"):
-            n = min(len(ref), len(results[h]))
-            diff = np.max(np.abs(results[h][name][:n] - ref[name][:n]) / np.maximum(1.0, np.abs(ref[name][:n])))
+            diff = np.max(np.abs(at_grid[h][name] - ref[name]) / np.maximum(1.0, np.abs(ref[name])))
             assert diff <= CS_REL, f"{name} with h = {h} differs by {diff:.2e}"

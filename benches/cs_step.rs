@@ -1,0 +1,158 @@
+//! Cost of one co-simulation step (H = 1 ms, inputs changed every step):
+//! - PidController through the FMI 2.0 C ABI (fmi2SetReal + fmi2DoStep + fmi2GetReal, called by
+//!   function pointer as a host calls them) next to the same work on the Rust model directly: the
+//!   ratio is the adapter's overhead;
+//! - HydraulicCylinder through the C ABI during a valve-driven motion, next to the PID.
+//!
+//! Before the timings it prints the internal integrator steps per communication step.
+//! Run: `cargo bench --bench cs_step`.
+
+use std::ffi::CString;
+use std::hint::black_box;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use exosim::fmi2::abi::*;
+use exosim::fmi2::export as x;
+use exosim::fmi2::{guid, instance_tolerance, DEFAULT_TOLERANCE};
+use exosim::import::logger::LogSink;
+use exosim::model::{solver, Model, ModelInterface};
+use hydraulic_cylinder::HydraulicCylinder as Cyl;
+use pid_controller::PidController as Pid;
+
+const H: f64 = 1e-3;
+
+fn setpoint(t: f64) -> f64 {
+    (2.0 * std::f64::consts::PI * t).sin()
+}
+
+/// Valve command, rod position and velocity of a typical valve-driven motion at time t.
+fn motion(t: f64) -> [f64; 3] {
+    let w = 2.0 * std::f64::consts::PI;
+    [
+        0.5 * (2.0 * w * t).sin(),
+        0.025 + 0.01 * (w * t).sin(),
+        0.01 * w * (w * t).cos(),
+    ]
+}
+
+/// A CS instance of M after initialization, with `params` set.
+unsafe fn instance<M: Model>(log: &LogSink, params: &[(u32, f64)]) -> fmi2Component {
+    let callbacks = log.callbacks();
+    let g = CString::new(guid::<M>()).unwrap();
+    let c = x::instantiate::<M>(
+        c"bench".as_ptr(),
+        1,
+        g.as_ptr(),
+        std::ptr::null(),
+        &callbacks,
+        0,
+        0,
+    );
+    assert!(!c.is_null());
+    x::setup_experiment::<M>(c, 0, 0.0, 0.0, 0, 0.0);
+    x::enter_initialization_mode::<M>(c);
+    for (vr, v) in params {
+        assert_eq!(x::set_real::<M>(c, vr, 1, v), fmi2Status::fmi2OK);
+    }
+    assert_eq!(x::exit_initialization_mode::<M>(c), fmi2Status::fmi2OK);
+    c
+}
+
+/// Mean internal steps per communication step over 1 s, with the adapter's tolerance.
+fn internal_steps<M: Model>(mut model: M, mut inputs: impl FnMut(&mut M, f64)) -> f64 {
+    model.initialize(0.0).unwrap();
+    let (mut t, mut first, mut steps) = (0.0, 0.0, 0usize);
+    for _ in 0..1000 {
+        inputs(&mut model, t);
+        let r = solver::integrate(
+            &mut model,
+            t,
+            t + H,
+            instance_tolerance(DEFAULT_TOLERANCE),
+            first,
+        )
+        .unwrap();
+        first = r.last_step;
+        steps += r.steps;
+        t += H;
+    }
+    steps as f64 / 1000.0
+}
+
+fn bench(c: &mut Criterion) {
+    let mut pid = Pid::default();
+    pid.set_real(Pid::VR_Y_MAX, 1e6);
+    pid.set_real(Pid::VR_K, 2.0);
+    let n_pid = internal_steps(pid.clone(), |m, t| {
+        m.u_s = setpoint(t);
+        m.u_m = 0.1;
+    });
+    let n_cyl = internal_steps(Cyl::default(), |m, t| {
+        [m.u, m.x, m.v] = motion(t);
+    });
+    println!("internal steps per 1 ms communication step: PidController {n_pid:.2}, HydraulicCylinder {n_cyl:.2}");
+
+    let mut group = c.benchmark_group("cs_step_1ms");
+    let mut model = pid;
+    model.initialize(0.0).unwrap();
+    let (mut t, mut first) = (0.0, 0.0);
+    group.bench_function("pid_rust_model_direct", |b| {
+        b.iter(|| {
+            model.u_s = setpoint(t);
+            model.u_m = 0.1;
+            let r = solver::integrate(
+                &mut model,
+                t,
+                t + H,
+                instance_tolerance(DEFAULT_TOLERANCE),
+                first,
+            )
+            .unwrap();
+            first = r.last_step;
+            t += H;
+            model.calculate(t);
+            black_box(model.y)
+        })
+    });
+
+    let log = LogSink::new(false);
+    unsafe {
+        let set_real: fmi2SetRealTYPE = x::set_real::<Pid>;
+        let get_real: fmi2GetRealTYPE = x::get_real::<Pid>;
+        let do_step: fmi2DoStepTYPE = x::do_step::<Pid>;
+        let comp = instance::<Pid>(&log, &[(Pid::VR_Y_MAX, 1e6), (Pid::VR_K, 2.0)]);
+        let inputs = [Pid::VR_U_S, Pid::VR_U_M];
+        let (mut t, mut y) = (0.0, 0.0);
+        group.bench_function("pid_fmi2_c_abi", |b| {
+            b.iter(|| {
+                set_real(comp, inputs.as_ptr(), 2, [setpoint(t), 0.1].as_ptr());
+                assert_eq!(do_step(comp, t, H, 1), fmi2Status::fmi2OK);
+                t += H;
+                get_real(comp, &Pid::VR_Y, 1, &mut y);
+                black_box(y)
+            })
+        });
+        x::free_instance::<Pid>(comp);
+
+        let set_real: fmi2SetRealTYPE = x::set_real::<Cyl>;
+        let get_real: fmi2GetRealTYPE = x::get_real::<Cyl>;
+        let do_step: fmi2DoStepTYPE = x::do_step::<Cyl>;
+        let comp = instance::<Cyl>(&log, &[]);
+        let inputs = [Cyl::VR_U, Cyl::VR_X, Cyl::VR_V];
+        let (mut t, mut f) = (0.0, 0.0);
+        group.bench_function("hydraulic_fmi2_c_abi", |b| {
+            b.iter(|| {
+                set_real(comp, inputs.as_ptr(), 3, motion(t).as_ptr());
+                assert_eq!(do_step(comp, t, H, 1), fmi2Status::fmi2OK);
+                t += H;
+                get_real(comp, &Cyl::VR_FORCE, 1, &mut f);
+                black_box(f)
+            })
+        });
+        x::free_instance::<Cyl>(comp);
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

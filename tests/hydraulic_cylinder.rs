@@ -1,0 +1,527 @@
+//! HydraulicCylinder against the oracles of physics.md section 1; tolerances stated per test.
+
+mod common;
+
+use common::Fmu;
+use exosim::fmi2::abi::fmi2Status::*;
+use exosim::fmi2::export as x;
+use exosim::model::{jacobian_fd, Model, ModelInterface};
+use hydraulic_cylinder::{
+    bulk_modulus, end_stop, friction, orifice_flow, regularized_root, HydraulicCylinder as Cyl,
+};
+
+const IN: f64 = 0.0254;
+const BAR: f64 = 1e5;
+
+fn rel(actual: f64, expected: f64, tol: f64, what: &str) {
+    let e = (actual - expected).abs() / expected.abs();
+    assert!(
+        e <= tol,
+        "{what}: {actual} vs {expected}, {e:.3e} relative (allowed {tol:e})"
+    );
+}
+
+#[test]
+fn statics_force_is_pressure_times_area_minus_friction() {
+    // Valve closed (spool at 0), p_A = 50 bar, p_B = 30 bar, v = 0.05 m/s: 1e-9 relative.
+    let v = 0.05;
+    let f = Fmu::<Cyl>::initialized(
+        true,
+        &[
+            ("p_A_start", 50.0 * BAR),
+            ("p_B_start", 30.0 * BAR),
+            ("x", 0.02),
+            ("v", v),
+        ],
+        &[],
+    );
+    let (d, r) = (0.025, 0.012);
+    let (aa, ab) = (
+        std::f64::consts::PI / 4.0 * d * d,
+        std::f64::consts::PI / 4.0 * (d * d - r * r),
+    );
+    // Simscape friction written out again here: F_brk 25, F_C 20, v_brk 0.1, f 100.
+    let (vst, vc) = (0.1 * 2f64.sqrt(), 0.01);
+    let ff = (2.0 * std::f64::consts::E).sqrt() * 5.0 * (-(v / vst).powi(2)).exp() * (v / vst)
+        + 20.0 * (v / vc).tanh()
+        + 100.0 * v;
+    let expected = 50.0 * BAR * aa - 30.0 * BAR * ab - ff;
+    rel(f.get("F"), expected, 1e-9, "F");
+    assert_eq!(f.get("x_v"), 0.0);
+    assert_eq!(f.get("Q_A"), 0.0, "closed valve passes no flow");
+}
+
+fn published_case() -> Vec<(&'static str, f64)> {
+    // 4 in bore, 2.5 in rod, 12 in stroke, no dead volume (1e-12 m^3), 180 000 psi, no friction,
+    // no leakage, no air; pressures at equilibrium p_A A_A = p_B A_B.
+    let (aa, ab) = (8.107320e-3, 4.940398e-3);
+    vec![
+        ("D_bore", 4.0 * IN),
+        ("d_rod", 2.5 * IN),
+        ("stroke", 12.0 * IN),
+        ("V_A0", 1e-12),
+        ("V_B0", 1e-12),
+        ("beta_L", 1.24106e9),
+        ("airFraction", 0.0),
+        ("F_brk", 0.0),
+        ("F_C", 0.0),
+        ("f_visc", 0.0),
+        ("C_Li", 0.0),
+        ("p_A_start", 40.0 * BAR),
+        ("p_B_start", 40.0 * BAR * aa / ab),
+        ("x", 6.0 * IN),
+    ]
+}
+
+#[test]
+fn published_natural_frequency_77_hz_with_a_1000_lb_mass() {
+    // Monolithic: mass m x'' = F(x, v, p), the cylinder's own derivatives for p, RK4 with dt = 1 us.
+    let mass = 453.592;
+    let f = Fmu::<Cyl>::initialized(true, &published_case(), &[]);
+    let k_h = f.get("k_h");
+    let f_formula = (k_h / mass).sqrt() / (2.0 * std::f64::consts::PI);
+    rel(f_formula, 77.03, 0.001, "f_h from the k_h output");
+    let mut m = Cyl::default();
+    for (n, v) in published_case() {
+        let vr = exosim::model::variable_by_name::<Cyl>(n)
+            .unwrap()
+            .value_reference;
+        assert!(m.set_real(vr, v));
+    }
+    m.initialize(0.0).unwrap();
+    let x_eq = 6.0 * IN;
+    let rhs = |m: &mut Cyl, s: &[f64; 4]| -> [f64; 4] {
+        m.x = s[0];
+        m.v = s[1];
+        m.p_a = s[2];
+        m.p_b = s[3];
+        m.calculate(0.0);
+        let mut d = [0.0; 4];
+        m.derivatives(0.0, &mut d);
+        [s[1], m.force / mass, d[0], d[1]]
+    };
+    let mut s = [x_eq, 1e-3, m.p_a, m.p_b];
+    let dt = 1e-6;
+    let mut crossings = Vec::new();
+    let mut t = 0.0;
+    for _ in 0..100_000 {
+        let k1 = rhs(&mut m, &s);
+        let add = |a: &[f64; 4], b: &[f64; 4], h: f64| {
+            std::array::from_fn::<f64, 4, _>(|i| a[i] + h * b[i])
+        };
+        let k2 = rhs(&mut m, &add(&s, &k1, dt / 2.0));
+        let k3 = rhs(&mut m, &add(&s, &k2, dt / 2.0));
+        let k4 = rhs(&mut m, &add(&s, &k3, dt));
+        let next: [f64; 4] =
+            std::array::from_fn(|i| s[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+        if (s[0] - x_eq) > 0.0 && (next[0] - x_eq) <= 0.0 {
+            let frac = (s[0] - x_eq) / (s[0] - next[0]);
+            crossings.push(t + frac * dt);
+        }
+        s = next;
+        t += dt;
+    }
+    assert!(
+        crossings.len() >= 6,
+        "{crossings:?} {s:?} force {}",
+        m.force
+    );
+    let period = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+    rel(
+        1.0 / period,
+        77.03,
+        0.01,
+        "oscillation frequency (within 1 %)",
+    );
+}
+
+#[test]
+fn hydraulic_stiffness_matches_the_formula_at_three_positions() {
+    // TEST CASE 2: D 25 mm, d 12 mm, S 50 mm, V0 2e-6 m^3, beta 1.4 GPa, m = 20 kg.
+    let (aa, ab) = (
+        std::f64::consts::PI / 4.0 * 0.025f64.powi(2),
+        std::f64::consts::PI / 4.0 * (0.025f64.powi(2) - 0.012f64.powi(2)),
+    );
+    for (x_mm, k_ref, f_ref) in [
+        (5.0, 8.62e7, 330.5),
+        (25.0, 4.11e7, 228.1),
+        (45.0, 6.54e7, 287.8),
+    ] {
+        let xm = x_mm * 1e-3;
+        let f = Fmu::<Cyl>::initialized(
+            true,
+            &[("beta_L", 1.4e9), ("airFraction", 0.0), ("x", xm)],
+            &[],
+        );
+        let exact = 1.4e9 * (aa * aa / (2e-6 + aa * xm) + ab * ab / (2e-6 + ab * (0.05 - xm)));
+        rel(f.get("k_h"), exact, 1e-12, "k_h formula");
+        rel(f.get("k_h"), k_ref, 0.005, "k_h of physics.md (3 digits)");
+        rel(
+            (f.get("k_h") / 20.0).sqrt() / (2.0 * std::f64::consts::PI),
+            f_ref,
+            0.002,
+            "f_h",
+        );
+    }
+}
+
+#[test]
+fn orifice_flow_numbers_and_regularisation_ratios() {
+    // 0.1 % on the flows (p_cr = 1 Pa, negligible there); ratios to the 3-4 digits given.
+    rel(
+        orifice_flow(0.61, 1e-5, 870.0, 70.0 * BAR, 1.0),
+        7.738e-4,
+        1e-3,
+        "70 bar",
+    );
+    rel(
+        orifice_flow(0.61, 1e-5, 870.0, 35.0 * BAR, 1.0) * 6e4,
+        32.8,
+        1e-3,
+        "35 bar [L/min]",
+    );
+    rel(
+        orifice_flow(0.61, 2e-6, 870.0, 10.0 * BAR, 1.0) * 6e4,
+        3.51,
+        1e-3,
+        "10 bar, 2 mm^2 [L/min]",
+    );
+    let p_cr = 1e4;
+    for (ratio, expected) in [(0.1, 0.315), (1.0, 0.841), (10.0, 0.9975)] {
+        let dp = ratio * p_cr;
+        let r = regularized_root(dp, p_cr).0 / dp.sqrt();
+        let digits = if expected == 0.9975 { 5e-5 } else { 5e-4 };
+        assert!(
+            (r - expected).abs() <= digits,
+            "q/q_turb at dp/p_cr = {ratio}: {r}"
+        );
+    }
+    // Finite slope at 0: 1/sqrt(p_cr); antisymmetric.
+    rel(
+        regularized_root(0.0, p_cr).1,
+        1.0 / p_cr.sqrt(),
+        1e-12,
+        "slope at 0",
+    );
+    assert_eq!(
+        regularized_root(-500.0, p_cr).0,
+        -regularized_root(500.0, p_cr).0
+    );
+    // p_cr from Re_cr (nu 46 cSt, A 1e-5 m^2, Cd 0.7): 21.2 Pa at Re_cr 12, 3.32 kPa at 150.
+    for (re, expected) in [(12.0, 21.2), (150.0, 3320.0)] {
+        let mut m = Cyl::default();
+        m.valve_sizing = 2;
+        m.cd = 0.7;
+        m.area_gradient = 1e-5 / m.x_v_max;
+        m.re_cr = re;
+        rel(m.p_cr(), expected, 0.003, "p_cr");
+    }
+}
+
+#[test]
+fn bulk_modulus_table_with_half_a_percent_of_air() {
+    // beta_L 1.6 GPa, 0.5 % air, n = 1: within 0.5 % (or half a unit of the last digit given).
+    let table = [
+        (1.013, 0.020),
+        (2.0, 0.075),
+        (5.0, 0.376),
+        (10.0, 0.882),
+        (20.0, 1.329),
+        (50.0, 1.550),
+        (100.0, 1.587),
+        (200.0, 1.597),
+        (300.0, 1.599),
+    ];
+    for (p_bar, gpa) in table {
+        let (b, db) = bulk_modulus(p_bar * BAR, 1.6e9, 0.005, 1.0, 101325.0);
+        let tol = 0.005f64.max(0.0005 / gpa);
+        rel(b / 1e9, gpa, tol, &format!("beta at {p_bar} bar"));
+        let h = 1.0;
+        let fd = (bulk_modulus(p_bar * BAR + h, 1.6e9, 0.005, 1.0, 101325.0).0
+            - bulk_modulus(p_bar * BAR - h, 1.6e9, 0.005, 1.0, 101325.0).0)
+            / (2.0 * h);
+        assert!(
+            (db - fd).abs() <= 1e-5 * fd.abs().max(1.0),
+            "d beta/dp at {p_bar} bar: {db} vs {fd}"
+        );
+    }
+    assert_eq!(
+        bulk_modulus(1e5, 1.6e9, 0.0, 1.0, 101325.0).0,
+        1.6e9,
+        "no air: the liquid modulus"
+    );
+}
+
+#[test]
+fn friction_identity_of_simscape() {
+    for (v, expected) in [(0.1, 35.000), (0.01, 17.052), (0.5, 70.000)] {
+        let (f, _) = friction(v, 25.0, 20.0, 0.1, 100.0);
+        assert!((f - expected).abs() <= 1e-4 * expected, "F_f({v}) = {f}");
+        assert_eq!(friction(-v, 25.0, 20.0, 0.1, 100.0).0, -f, "odd in v");
+    }
+}
+
+#[test]
+fn end_stops_only_push() {
+    assert_eq!(end_stop(0.01, 0.0, 0.05, 1e8, 1e5).0, 0.0, "free stroke");
+    let (f, dx, dv) = end_stop(-1e-4, 0.0, 0.05, 1e8, 1e5);
+    assert_eq!((f, dx, dv), (1e4, -1e8, -1e5));
+    assert_eq!(
+        end_stop(-1e-4, 1.0, 0.05, 1e8, 1e5).0,
+        0.0,
+        "leaving fast: damping may not pull"
+    );
+    assert!(end_stop(0.0501, 0.0, 0.05, 1e8, 1e5).0 < 0.0);
+}
+
+#[test]
+fn mass_is_conserved_over_2_s_with_an_arbitrary_valve_signal() {
+    // Monolithic RK4 (dt = 10 us) with exact rod motion x(t) = 25 mm + 10 mm sin(3t) and a valve
+    // signal; quadratures of the net flows and of V/beta dp. Per chamber:
+    // int(Q_net) dt = V(t_end) - V(0) + int(V/beta dp), to 1e-6 of int |Q_net| dt.
+    let mut m = Cyl {
+        c_li: 2e-13,
+        c_le: 1e-14,
+        p_a_start: 30.0 * BAR,
+        p_b_start: 30.0 * BAR,
+        valve_order: 1,
+        ..Cyl::default()
+    };
+    m.initialize(0.0).unwrap();
+    let xt = |t: f64| (0.025 + 0.01 * (3.0 * t).sin(), 0.03 * (3.0 * t).cos());
+    let ut = |t: f64| 0.6 * (7.0 * t).sin() + 0.3 * (23.0 * t).cos();
+    // State: p_A, p_B, x_v, qA_net, qB_net, compA, compB, |qA|, |qB|
+    let rhs = |m: &mut Cyl, t: f64, s: &[f64; 9]| -> [f64; 9] {
+        let (x, v) = xt(t);
+        m.x = x;
+        m.v = v;
+        m.u = ut(t);
+        m.p_a = s[0];
+        m.p_b = s[1];
+        m.x_v = s[2];
+        m.calculate(t);
+        let mut d = [0.0; 4];
+        m.derivatives(t, &mut d);
+        let q_li = m.c_li * (s[0] - s[1]);
+        let na = m.q_a - q_li - m.c_le * s[0];
+        let nb = -m.q_b + q_li - m.c_le * s[1];
+        let (va, _, vb, _) = m.volumes(x);
+        [
+            d[0],
+            d[1],
+            d[2],
+            na,
+            nb,
+            va / m.beta(s[0]).0 * d[0],
+            vb / m.beta(s[1]).0 * d[1],
+            na.abs(),
+            nb.abs(),
+        ]
+    };
+    let mut s = [m.p_a, m.p_b, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+    let dt = 1e-5;
+    let mut t = 0.0;
+    for _ in 0..200_000 {
+        let k1 = rhs(&mut m, t, &s);
+        let add = |a: &[f64; 9], b: &[f64; 9], h: f64| {
+            std::array::from_fn::<f64, 9, _>(|i| a[i] + h * b[i])
+        };
+        let k2 = rhs(&mut m, t + dt / 2.0, &add(&s, &k1, dt / 2.0));
+        let k3 = rhs(&mut m, t + dt / 2.0, &add(&s, &k2, dt / 2.0));
+        let k4 = rhs(&mut m, t + dt, &add(&s, &k3, dt));
+        s = std::array::from_fn(|i| s[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+        t += dt;
+        assert!(s[0].is_finite() && s[1].is_finite());
+    }
+    let (va0, _, vb0, _) = m.volumes(xt(0.0).0);
+    let (va1, _, vb1, _) = m.volumes(xt(t).0);
+    let balance_a = s[3] - ((va1 - va0) + s[5]);
+    let balance_b = s[4] - ((vb1 - vb0) + s[6]);
+    assert!(s[7] > 1e-6, "the valve moved oil: {} m^3", s[7]);
+    assert!(
+        balance_a.abs() <= 1e-6 * s[7],
+        "chamber A: {balance_a:e} of {:e} m^3",
+        s[7]
+    );
+    assert!(
+        balance_b.abs() <= 1e-6 * s[8],
+        "chamber B: {balance_b:e} of {:e} m^3",
+        s[8]
+    );
+}
+
+#[test]
+fn analytic_jacobian_matches_finite_differences() {
+    // Several operating points incl. valve reversed, cavitating region, and beyond the stroke;
+    // 1e-5 relative to max(|entry|, row scale 1e-6 of the row's largest entry).
+    let points = [
+        (0.4, 0.02, 0.01, 60.0, 20.0, 0.3),
+        (-0.7, 0.03, -0.02, 5.0, 80.0, -0.5),
+        (0.2, 0.01, 0.0, -0.98, 1.0, 0.1),
+        (0.0, -0.0005, -0.05, 10.0, 10.0, 0.0),
+    ];
+    for (u, x, v, pa, pb, xv) in points {
+        let m = Cyl {
+            u,
+            x,
+            v,
+            p_a: pa * BAR,
+            p_b: pb * BAR,
+            x_v: xv,
+            v_v: 0.3,
+            ..Cyl::default()
+        };
+        let fd = jacobian_fd(&m, 0.0);
+        let mut an = exosim::model::Jacobian::zeros(fd.rows, fd.cols);
+        assert!(m.jacobian(0.0, &mut an));
+        for r in 0..fd.rows {
+            let scale = (0..fd.cols).map(|c| fd.get(r, c).abs()).fold(0.0, f64::max);
+            for c in 0..fd.cols {
+                let (a, b) = (an.get(r, c), fd.get(r, c));
+                assert!(
+                    (a - b).abs() <= 1e-5 * b.abs().max(1e-6 * scale).max(1e-300) + 1e-9 * scale,
+                    "J[{r}][{c}] analytic {a} vs fd {b} at {:?}",
+                    (u, x, v, pa, pb, xv)
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn directional_derivatives_of_the_force_are_exact() {
+    let f = Fmu::<Cyl>::initialized(
+        false,
+        &[("x", 0.02), ("v", 0.03), ("p_A_start", 40.0 * BAR)],
+        &[],
+    );
+    let vr = |n: &str| common::vr::<Cyl>(n);
+    let unknown = [vr("F")];
+    let cyl = Cyl::default();
+    let (_, dff) = friction(0.03, 25.0, 20.0, 0.1, 100.0);
+    for (known, expected) in [
+        ("p_A", cyl.area_a()),
+        ("p_B", -cyl.area_b()),
+        ("x", 0.0),
+        ("v", -dff),
+        ("u", 0.0),
+    ] {
+        let k = vr(known);
+        let mut out = 0.0;
+        let s = unsafe {
+            x::get_directional_derivative::<Cyl>(f.c, unknown.as_ptr(), 1, &k, 1, &1.0, &mut out)
+        };
+        assert_eq!(s, fmi2OK, "{:?}", f.messages());
+        assert!(
+            (out - expected).abs() <= 1e-12 * expected.abs().max(1.0),
+            "dF/d{known} = {out}, expected {expected}"
+        );
+    }
+}
+
+#[test]
+fn bad_parameters_are_refused_naming_the_parameter() {
+    let f = Fmu::<Cyl>::new("bad", true);
+    assert_eq!(f.set("beta_L", 0.0), fmi2Error);
+    let m = f.last_message();
+    assert!(
+        m.contains("beta_L = 0") && m.contains("[1000000, inf) Pa"),
+        "{m}"
+    );
+    assert_eq!(f.set("V_A0", -1e-6), fmi2Error);
+    assert!(f.last_message().contains("V_A0 = -1e-6"));
+    assert_eq!(f.set("u", 1.5), fmi2Error);
+    assert!(f
+        .last_message()
+        .contains("u = 1.5 is outside its allowed range [-1, 1]"));
+    assert_eq!(f.setup(0.0, None), fmi2OK);
+    assert_eq!(unsafe { x::enter_initialization_mode::<Cyl>(f.c) }, fmi2OK);
+    assert_eq!(f.set("d_rod", 0.03), fmi2OK);
+    assert_eq!(f.exit_init(), fmi2Error);
+    let m = f.last_message();
+    assert!(
+        m.contains("d_rod = 0.03 m must be smaller than D_bore = 0.025 m"),
+        "{m}"
+    );
+    assert_eq!(f.set("d_rod", 0.012), fmi2OK);
+    assert_eq!(f.exit_init(), fmi2OK);
+}
+
+#[test]
+fn pressures_never_fall_below_the_vapour_pressure() {
+    // Valve fully open to pull chamber B empty while the rod is held: p_B stays >= p_vapour.
+    let f = Fmu::<Cyl>::initialized(
+        true,
+        &[
+            ("x", 0.025),
+            ("v", 0.2),
+            ("p_B_start", 2.0 * BAR),
+            ("p_A_start", 2.0 * BAR),
+        ],
+        &[],
+    );
+    assert_eq!(f.set("u", 1.0), fmi2OK);
+    let floor = 2000.0 - 101325.0;
+    let mut t = 0.0;
+    for _ in 0..200 {
+        assert_eq!(f.step(t, 1e-3), fmi2OK, "{:?}", f.messages());
+        t += 1e-3;
+        let (pa, pb) = (f.get("p_A"), f.get("p_B"));
+        assert!(pa.is_finite() && pb.is_finite());
+        assert!(
+            pb >= floor - 1.0 && pa >= floor - 1.0,
+            "p_A {pa}, p_B {pb} below {floor}"
+        );
+    }
+}
+
+/// Inputs piecewise constant on a 1e-2 s grid (valve steps, velocity steps).
+fn grid_inputs(k: usize) -> (f64, f64) {
+    let u = [0.3, -0.5, 0.8, 0.0, -0.2, 0.6, -0.9, 0.4, 0.1, -0.3][k % 10];
+    let v = [0.0, 0.02, -0.01, 0.03, -0.02, 0.0, 0.01, -0.03, 0.02, 0.0][k % 10];
+    (u, v)
+}
+
+fn grid_run(h: f64) -> Vec<f64> {
+    let f = Fmu::<Cyl>::initialized(
+        true,
+        &[
+            ("x", 0.025),
+            ("p_A_start", 20.0 * BAR),
+            ("p_B_start", 30.0 * BAR),
+        ],
+        &[],
+    );
+    let per = (1e-2 / h).round() as usize;
+    let mut t = 0.0;
+    let mut out = Vec::new();
+    for k in 0..30 {
+        let (u, v) = grid_inputs(k);
+        assert_eq!(f.set("u", u), fmi2OK);
+        assert_eq!(f.set("v", v), fmi2OK);
+        for _ in 0..per {
+            assert_eq!(f.step(t, h), fmi2OK, "h = {h}: {:?}", f.messages());
+            t += h;
+        }
+        let force = f.get("F");
+        assert!(force.is_finite());
+        out.push(force);
+    }
+    out
+}
+
+#[test]
+fn co_simulation_agrees_across_step_sizes_1e5_to_1e2() {
+    // The same grid inputs with H = 1e-5, 1e-3, 1e-2: F within 1e-4 of the peak force.
+    let reference = grid_run(1e-3);
+    let peak = reference.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    for h in [1e-2, 1e-5] {
+        let run = grid_run(h);
+        for (i, (a, b)) in run.iter().zip(&reference).enumerate() {
+            assert!(
+                (a - b).abs() <= 1e-4 * peak,
+                "F at grid point {i}, h = {h}: {a} vs {b}"
+            );
+        }
+    }
+}
