@@ -525,3 +525,21 @@ fn co_simulation_agrees_across_step_sizes_1e5_to_1e2() {
         }
     }
 }
+
+#[test]
+fn one_long_step_and_tiny_steps_agree_with_the_reference() {
+    // Constant valve command and rod velocity: F(0.3) with H = 0.3 s (one step) and F(0.01) with
+    // H = 1e-6 s against H = 1e-3 s, within 1e-4 of the force's magnitude.
+    let run = |h: f64, t_end: f64| {
+        let f = Fmu::<Cyl>::initialized(true, &[("u", 0.3), ("v", 0.01), ("x", 0.025)], &[]);
+        f.run(0.0, h, t_end);
+        f.get("F")
+    };
+    for (h, t_end) in [(0.3, 0.3), (1e-6, 0.01)] {
+        let (a, b) = (run(h, t_end), run(1e-3, t_end));
+        assert!(
+            (a - b).abs() <= 1e-4 * b.abs(),
+            "H = {h}: F({t_end}) = {a}, reference {b}"
+        );
+    }
+}

@@ -475,3 +475,40 @@ fn logging_obeys_logging_on_and_categories() {
     );
     assert!(f.last_message().contains("noSuchCategory"));
 }
+
+#[test]
+fn extreme_step_sizes_1e_6_and_1_s_stay_within_the_tolerance() {
+    // Case B with one 1 s step, and with 1e-6 s steps up to 0.01 s; case C with one 1 s step.
+    let exact = |t: f64| 2.0 * (-1.0 - 2.0 * t - 10.0 * (-100.0 * t).exp());
+    let mut p = pid_a();
+    p.push(("u_m", 1.0));
+    let f = Fmu::<Pid>::initialized(true, &p, &[]);
+    assert_eq!(f.step(0.0, 1.0), fmi2OK);
+    close(f.get("y"), exact(1.0), REL, "y(1) in one step");
+    let g = Fmu::<Pid>::initialized(true, &p, &[]);
+    g.run(0.0, 1e-6, 0.01);
+    close(
+        g.get("y"),
+        exact(0.01),
+        REL,
+        "y(0.01) in 10 000 steps of 1e-6",
+    );
+    let c = Fmu::<Pid>::initialized(
+        true,
+        &[
+            ("k", 2.0),
+            ("Ti", 0.5),
+            ("Ni", 0.9),
+            ("yMax", 1.0),
+            ("u_s", 1.0),
+        ],
+        &[("controllerType", 2)],
+    );
+    assert_eq!(c.step(0.0, 1.0), fmi2OK);
+    close(
+        c.get("x_i"),
+        0.4 * (1.0 - (-1.0f64 / 0.45).exp()),
+        REL,
+        "x_i(1) in one step",
+    );
+}
