@@ -79,6 +79,35 @@ fn internal_steps<M: Model>(mut model: M, mut inputs: impl FnMut(&mut M, f64)) -
     steps as f64 / 1000.0
 }
 
+/// Times set inputs + `fmi2DoStep` + get one output through the C function pointers of M.
+fn bench_c_abi<M: Model, const N: usize>(
+    group: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>,
+    name: &str,
+    log: &LogSink,
+    params: &[(u32, f64)],
+    inputs: [u32; N],
+    values: impl Fn(f64) -> [f64; N],
+    output: u32,
+) {
+    let set_real: fmi2SetRealTYPE = x::set_real::<M>;
+    let get_real: fmi2GetRealTYPE = x::get_real::<M>;
+    let do_step: fmi2DoStepTYPE = x::do_step::<M>;
+    unsafe {
+        let comp = instance::<M>(log, params);
+        let (mut t, mut y) = (0.0, 0.0);
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                set_real(comp, inputs.as_ptr(), N, values(t).as_ptr());
+                assert_eq!(do_step(comp, t, H, 1), fmi2Status::fmi2OK);
+                t += H;
+                get_real(comp, &output, 1, &mut y);
+                black_box(y)
+            })
+        });
+        x::free_instance::<M>(comp);
+    }
+}
+
 fn bench(c: &mut Criterion) {
     let mut pid = Pid::default();
     pid.set_real(Pid::VR_Y_MAX, 1e6);
@@ -116,41 +145,24 @@ fn bench(c: &mut Criterion) {
     });
 
     let log = LogSink::new(false);
-    unsafe {
-        let set_real: fmi2SetRealTYPE = x::set_real::<Pid>;
-        let get_real: fmi2GetRealTYPE = x::get_real::<Pid>;
-        let do_step: fmi2DoStepTYPE = x::do_step::<Pid>;
-        let comp = instance::<Pid>(&log, &[(Pid::VR_Y_MAX, 1e6), (Pid::VR_K, 2.0)]);
-        let inputs = [Pid::VR_U_S, Pid::VR_U_M];
-        let (mut t, mut y) = (0.0, 0.0);
-        group.bench_function("pid_fmi2_c_abi", |b| {
-            b.iter(|| {
-                set_real(comp, inputs.as_ptr(), 2, [setpoint(t), 0.1].as_ptr());
-                assert_eq!(do_step(comp, t, H, 1), fmi2Status::fmi2OK);
-                t += H;
-                get_real(comp, &Pid::VR_Y, 1, &mut y);
-                black_box(y)
-            })
-        });
-        x::free_instance::<Pid>(comp);
-
-        let set_real: fmi2SetRealTYPE = x::set_real::<Cyl>;
-        let get_real: fmi2GetRealTYPE = x::get_real::<Cyl>;
-        let do_step: fmi2DoStepTYPE = x::do_step::<Cyl>;
-        let comp = instance::<Cyl>(&log, &[]);
-        let inputs = [Cyl::VR_U, Cyl::VR_X, Cyl::VR_V];
-        let (mut t, mut f) = (0.0, 0.0);
-        group.bench_function("hydraulic_fmi2_c_abi", |b| {
-            b.iter(|| {
-                set_real(comp, inputs.as_ptr(), 3, motion(t).as_ptr());
-                assert_eq!(do_step(comp, t, H, 1), fmi2Status::fmi2OK);
-                t += H;
-                get_real(comp, &Cyl::VR_FORCE, 1, &mut f);
-                black_box(f)
-            })
-        });
-        x::free_instance::<Cyl>(comp);
-    }
+    bench_c_abi::<Pid, 2>(
+        &mut group,
+        "pid_fmi2_c_abi",
+        &log,
+        &[(Pid::VR_Y_MAX, 1e6), (Pid::VR_K, 2.0)],
+        [Pid::VR_U_S, Pid::VR_U_M],
+        |t| [setpoint(t), 0.1],
+        Pid::VR_Y,
+    );
+    bench_c_abi::<Cyl, 3>(
+        &mut group,
+        "hydraulic_fmi2_c_abi",
+        &log,
+        &[],
+        [Cyl::VR_U, Cyl::VR_X, Cyl::VR_V],
+        motion,
+        Cyl::VR_FORCE,
+    );
     group.finish();
 }
 

@@ -65,7 +65,7 @@
     <Category name="logStatusError" description="Refused calls and failures (always logged, whatever loggingOn says)"/>
     <Category name="logStatusWarning" description="Warnings"/>
     <Category name="logStatusFatal" description="Fatal errors, e.g. a caught panic (always logged)"/>
-    <Category name="logCalls" description="Every FMI function call with its arguments"/>
+    <Category name="logCalls" description="The name of every FMI function called"/>
     <Category name="logSolver" description="Internal integrator statistics of every co-simulation step"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" tolerance="1e-6" stepSize="0.001"/>

@@ -21,7 +21,7 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
         "logStatusFatal",
         "Fatal errors, e.g. a caught panic (always logged)",
     ),
-    ("logCalls", "Every FMI function call with its arguments"),
+    ("logCalls", "The name of every FMI function called"),
     (
         "logSolver",
         "Internal integrator statistics of every co-simulation step",

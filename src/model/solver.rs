@@ -93,7 +93,10 @@ pub fn integrate_with<M: Model>(
     let (rows, cols) = jacobian_shape::<M>();
     let mut probe = Jacobian::zeros(rows, cols);
     let analytic = model.jacobian(t0, &mut probe);
-    let work = RefCell::new((model.clone(), probe, vec![0.0; n]));
+    // Scratch shared by the closures: a model copy to evaluate at trial states, the Jacobian
+    // with the (t, x) it was evaluated at (diffsol asks for J*v once per column, so one
+    // evaluation serves them all), and a derivative buffer.
+    let work = RefCell::new((model.clone(), probe, (f64::NAN, vec![f64::NAN; n]), vec![0.0; n]));
 
     let rhs = |x: &[f64], _p: &[f64], t: f64, y: &mut [f64]| {
         let mut w = work.borrow_mut();
@@ -102,9 +105,14 @@ pub fn integrate_with<M: Model>(
     };
     let jac_v = |x: &[f64], _p: &[f64], t: f64, v: &[f64], y: &mut [f64]| {
         let mut guard = work.borrow_mut();
-        let (m, jac, f0) = &mut *guard;
+        let (m, jac, at, f0) = &mut *guard;
         m.set_states(x);
-        if analytic && m.jacobian(t, jac) {
+        if analytic {
+            if at.0 != t || at.1 != x {
+                m.jacobian(t, jac);
+                at.0 = t;
+                at.1.copy_from_slice(x);
+            }
             for (i, yi) in y.iter_mut().enumerate() {
                 *yi = (0..n).map(|j| jac.get(i, j) * v[j]).sum();
             }
