@@ -11,7 +11,7 @@ for tool in gcc valgrind; do
 done
 python="$(bash ci/venv.sh)"
 echo "== exosim pack" >&2
-cargo run --release -q -p exosim-cli -- pack
+cargo run --release -q -p exosim-cli -- pack --check
 echo "== cargo test" >&2
 cargo test --workspace
 echo "== pytest" >&2

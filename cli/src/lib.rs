@@ -64,18 +64,31 @@ pub fn build_libraries(specs: &[&FmuSpec]) -> Result<Vec<PathBuf>, String> {
         .collect()
 }
 
-/// Builds `specs`, writes `modelDescription/<Model>.xml` and `<out_dir>/<Model>.fmu` for each;
-/// returns the FMU paths.
-pub fn pack(specs: &[&FmuSpec], out_dir: &Path) -> Result<Vec<PathBuf>, String> {
-    let libs = build_libraries(specs)?;
+/// Builds `specs`, writes `<out_dir>/<Model>.fmu` for each and refreshes the checked-in
+/// `modelDescription/<Model>.xml`; with `check`, a checked-in file that differs from the
+/// generated one is an error instead (nothing is packed). Returns the FMU paths.
+pub fn pack(specs: &[&FmuSpec], out_dir: &Path, check: bool) -> Result<Vec<PathBuf>, String> {
     let md_dir = workspace_root().join("modelDescription");
+    let mut xmls = Vec::new();
+    for spec in specs {
+        let xml = (spec.model_description)()?;
+        let md = md_dir.join(format!("{}.xml", spec.model_name));
+        if check && std::fs::read_to_string(&md).ok().as_deref() != Some(xml.as_str()) {
+            return Err(format!(
+                "{} is stale or missing: run `cargo run -p exosim-cli -- pack` and commit it",
+                md.display()
+            ));
+        }
+        xmls.push((md, xml));
+    }
+    let libs = build_libraries(specs)?;
     std::fs::create_dir_all(&md_dir)
         .map_err(|e| format!("cannot create {}: {e}", md_dir.display()))?;
     let mut written = Vec::new();
-    for (spec, lib) in specs.iter().zip(libs) {
-        let xml = (spec.model_description)()?;
-        let md = md_dir.join(format!("{}.xml", spec.model_name));
-        std::fs::write(&md, xml).map_err(|e| format!("cannot write {}: {e}", md.display()))?;
+    for ((spec, lib), (md, xml)) in specs.iter().zip(libs).zip(xmls) {
+        if !check {
+            std::fs::write(&md, xml).map_err(|e| format!("cannot write {}: {e}", md.display()))?;
+        }
         written.push(write_fmu(spec, &lib, out_dir)?);
     }
     Ok(written)

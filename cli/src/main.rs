@@ -25,6 +25,9 @@ enum Cmd {
         /// Output folder.
         #[arg(long, default_value = "dist")]
         out: PathBuf,
+        /// Fail instead of rewriting a stale checked-in modelDescription/<Model>.xml (CI).
+        #[arg(long)]
+        check: bool,
     },
     /// List the FMUs and their interfaces.
     List {
@@ -37,7 +40,7 @@ enum Cmd {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
-        Cmd::Pack { models, out } => {
+        Cmd::Pack { models, out, check } => {
             let specs: Vec<_> = if models.is_empty() {
                 exosim_cli::FMUS.iter().collect()
             } else {
@@ -58,7 +61,7 @@ fn main() -> ExitCode {
                 }
                 v
             };
-            match exosim_cli::pack(&specs, &out) {
+            match exosim_cli::pack(&specs, &out, check) {
                 Ok(paths) => {
                     for p in paths {
                         println!("wrote {}", p.display());

@@ -22,9 +22,9 @@ def require_tool(name: str) -> str:
 
 @pytest.fixture(scope="session")
 def packed() -> Path:
-    """Runs `exosim pack` once and returns the dist folder."""
+    """Runs `exosim pack --check` once (it fails on a stale modelDescription/) and returns dist/."""
     cargo = require_tool("cargo")
-    subprocess.run([cargo, "run", "--release", "-q", "-p", "exosim-cli", "--", "pack", "--out", str(DIST)],
+    subprocess.run([cargo, "run", "--release", "-q", "-p", "exosim-cli", "--", "pack", "--check", "--out", str(DIST)],
                    cwd=ROOT, check=True)
     return DIST
 

@@ -30,7 +30,11 @@ pub fn bulk_modulus(p_abs: f64, beta_l: f64, alpha0: f64, n: f64, p0: f64) -> (f
     }
     let r = alpha0 / (1.0 - alpha0);
     let e = (-(p_abs - p0) / beta_l).exp();
-    let g = (p0 / p_abs).powf(1.0 / n);
+    let g = if n == 1.0 {
+        p0 / p_abs
+    } else {
+        (p0 / p_abs).powf(1.0 / n)
+    };
     let c = beta_l / n;
     let num = e + r * g;
     let den = e + r * c * g / p_abs;
@@ -44,8 +48,8 @@ pub fn bulk_modulus(p_abs: f64, beta_l: f64, alpha0: f64, n: f64, p0: f64) -> (f
 /// `sign(dp) sqrt(|dp|)` for `|dp| >> p_cr`, linear near 0 with slope `1/sqrt(p_cr)`.
 pub fn regularized_root(dp: f64, p_cr: f64) -> (f64, f64) {
     let s = dp * dp + p_cr * p_cr;
-    let q = dp / s.powf(0.25);
-    (q, (0.5 * dp * dp + p_cr * p_cr) / s.powf(1.25))
+    let quarter = s.sqrt().sqrt();
+    (dp / quarter, (0.5 * dp * dp + p_cr * p_cr) / (s * quarter))
 }
 
 /// Turbulent orifice flow [m^3/s] through area `area` [m^2] with discharge coefficient `cd` at
