@@ -512,3 +512,30 @@ fn extreme_step_sizes_1e_6_and_1_s_stay_within_the_tolerance() {
         "x_i(1) in one step",
     );
 }
+
+#[test]
+fn values_read_in_initialization_mode_are_those_of_the_initialized_model() {
+    // libcosim reads outputs during initialization: with xi_start = 0.3 (InitialState) y must
+    // already be k*(u_s - u_m + x_i) before fmi2ExitInitializationMode.
+    let f = Fmu::<Pid>::new("init", true);
+    assert_eq!(f.setup(0.0, None), fmi2OK);
+    assert_eq!(unsafe { x::enter_initialization_mode::<Pid>(f.c) }, fmi2OK);
+    for (n, v) in [
+        ("k", 2.0),
+        ("yMax", 10.0),
+        ("xi_start", 0.3),
+        ("u_s", 1.0),
+        ("Td", 0.0),
+    ] {
+        assert_eq!(f.set(n, v), fmi2OK);
+    }
+    close(f.get("x_i"), 0.3, 1e-15, "x_i in initialization mode");
+    close(
+        f.get("y"),
+        2.0 * (1.0 + 0.3),
+        1e-15,
+        "y in initialization mode",
+    );
+    assert_eq!(f.exit_init(), fmi2OK);
+    close(f.get("y"), 2.6, 1e-15, "y after initialization");
+}

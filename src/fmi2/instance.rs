@@ -272,6 +272,23 @@ impl<M: Model> Instance<M> {
         self.outputs_valid = false;
     }
 
+    /// After a parameter, start value or input changed: outputs are stale, and in
+    /// initialization mode the initial states follow at once, so that values read before
+    /// `fmi2ExitInitializationMode` are those of the initialized model. Errors surface at exit.
+    fn changed(&mut self) {
+        self.invalidate();
+        if self.data.mode == Mode::InitializationMode {
+            let _ = self.data.model.initialize(self.data.time);
+        }
+    }
+
+    /// `fmi2EnterInitializationMode`.
+    pub fn enter_initialization(&mut self) -> Outcome {
+        self.data.mode = Mode::InitializationMode;
+        self.changed();
+        Ok(fmi2Status::fmi2OK)
+    }
+
     /// Restores a snapshot (`fmi2SetFMUstate`, deserialization).
     pub fn restore(&mut self, snapshot: &Snapshot<M>) {
         self.data = snapshot.clone();
@@ -422,7 +439,7 @@ impl<M: Model> Instance<M> {
                 self.data.model.on_set(vr);
             }
         }
-        self.invalidate();
+        self.changed();
         Ok(fmi2Status::fmi2OK)
     }
 
@@ -438,7 +455,7 @@ impl<M: Model> Instance<M> {
             self.data.model.set_integer(vr, value);
             self.data.model.on_set(vr);
         }
-        self.invalidate();
+        self.changed();
         Ok(fmi2Status::fmi2OK)
     }
 
@@ -452,7 +469,7 @@ impl<M: Model> Instance<M> {
             self.data.model.set_boolean(vr, value);
             self.data.model.on_set(vr);
         }
-        self.invalidate();
+        self.changed();
         Ok(fmi2Status::fmi2OK)
     }
 
