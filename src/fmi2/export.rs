@@ -279,11 +279,7 @@ pub unsafe extern "C" fn enter_initialization_mode<M: Model>(c: fmi2Component) -
         c,
         "fmi2EnterInitializationMode",
         mask::INSTANTIATED,
-        |inst| {
-            inst.data.mode = Mode::InitializationMode;
-            inst.invalidate();
-            Ok(fmi2OK)
-        },
+        |inst| inst.enter_initialization(),
     )
 }
 
