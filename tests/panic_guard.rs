@@ -9,7 +9,8 @@ use exosim::model::{Model, ModelInfo};
 use exosim::ModelInterface;
 use serde::{Deserialize, Serialize};
 
-/// der(x) = -k*x; panics when the input `trigger` exceeds 1 (a stand-in for a model bug).
+/// der(x) = -k*x; panics when the input `trigger` exceeds 1 (a stand-in for a model bug) and
+/// returns NaN below -1 (a model leaving its domain). No analytic Jacobian.
 #[derive(ModelInterface, Clone, Serialize, Deserialize)]
 struct Fragile {
     #[var(
@@ -50,7 +51,11 @@ impl Model for Fragile {
             "trigger = {} went above 1",
             self.trigger
         );
-        dx[0] = -self.k * self.x;
+        dx[0] = if self.trigger < -1.0 {
+            f64::NAN
+        } else {
+            -self.k * self.x
+        };
     }
     fn calculate(&mut self, _t: f64) {}
 }
@@ -81,4 +86,53 @@ fn a_panic_becomes_fmi2_fatal() {
         "a fatal instance refuses further calls"
     );
     assert!(f.last_message().contains("only fmi2FreeInstance"));
+}
+
+#[test]
+fn a_failed_step_is_discarded_and_can_be_rolled_back() {
+    use exosim::fmi2::export as x;
+    let f = Fmu::<Fragile>::initialized(true, &[], &[]);
+    assert_eq!(f.step(0.0, 0.1), fmi2OK);
+    let mut state = std::ptr::null_mut();
+    assert_eq!(
+        unsafe { x::get_fmu_state::<Fragile>(f.c, &mut state) },
+        fmi2OK
+    );
+    let x_before = f.get("x");
+    assert_eq!(f.set("trigger", -2.0), fmi2OK);
+    assert_eq!(f.step(0.1, 0.1), fmi2Discard);
+    assert!(f.last_message().contains("discarded"));
+    assert_eq!(f.get("x"), x_before, "the state stays at the step's start");
+    let mut last = 0.0;
+    assert_eq!(
+        unsafe { x::get_real_status::<Fragile>(f.c, 2, &mut last) },
+        fmi2OK
+    );
+    assert_eq!(last, 0.1, "fmi2LastSuccessfulTime");
+    assert_eq!(
+        f.step(0.1, 0.1),
+        fmi2Error,
+        "no doStep after a discard without a rollback"
+    );
+    assert_eq!(unsafe { x::set_fmu_state::<Fragile>(f.c, state) }, fmi2OK);
+    assert_eq!(f.set("trigger", 0.0), fmi2OK);
+    assert_eq!(f.step(0.1, 0.1), fmi2OK, "{:?}", f.messages());
+    assert!((f.get("x") - (-0.2f64).exp()).abs() < 1e-6);
+    unsafe { x::free_fmu_state::<Fragile>(f.c, &mut state) };
+}
+
+#[test]
+fn directional_derivatives_fall_back_to_finite_differences() {
+    use exosim::fmi2::export as x;
+    let f = Fmu::<Fragile>::initialized(false, &[("k", 3.0)], &[]);
+    let (dx, xs) = (common::vr::<Fragile>("der(x)"), common::vr::<Fragile>("x"));
+    let mut out = 0.0;
+    assert_eq!(
+        unsafe { x::get_directional_derivative::<Fragile>(f.c, &dx, 1, &xs, 1, &1.0, &mut out) },
+        fmi2OK
+    );
+    assert!(
+        (out + 3.0).abs() < 1e-7,
+        "d der(x)/dx = {out}, expected -k = -3"
+    );
 }
