@@ -543,3 +543,78 @@ fn one_long_step_and_tiny_steps_agree_with_the_reference() {
         );
     }
 }
+
+/// The Jacobian by central differences with Richardson extrapolation (increments h and h/2,
+/// h = eps^(1/3) * max(|value|, nominal)): error O(h^4) where the model is smooth. Forward
+/// differences reach only ~1e-5 on dk_h/dx, whose two chamber terms nearly cancel.
+fn jacobian_central(m: &Cyl) -> exosim::model::Jacobian {
+    use exosim::model::{real_inputs, real_outputs, variable_by_name};
+    let inputs = real_inputs::<Cyl>();
+    let outputs = real_outputs::<Cyl>();
+    let n = Cyl::N_STATES;
+    let cols: Vec<u32> = Cyl::STATE_VRS.iter().copied().chain(inputs).collect();
+    let mut jac = exosim::model::Jacobian::zeros(n + outputs.len(), cols.len());
+    let eval = |m: &Cyl| {
+        let mut m = m.clone();
+        m.calculate(0.0);
+        let mut f = vec![0.0; n];
+        m.derivatives(0.0, &mut f);
+        f.extend(outputs.iter().map(|&vr| m.get_real(vr).unwrap()));
+        f
+    };
+    for (c, &vr) in cols.iter().enumerate() {
+        let var = Cyl::VARIABLES[vr as usize];
+        assert!(variable_by_name::<Cyl>(var.name).is_some());
+        let value = m.get_real(vr).unwrap();
+        let h = f64::EPSILON.cbrt() * value.abs().max(var.nominal_or_one());
+        let central = |h: f64| {
+            let (mut up, mut down) = (m.clone(), m.clone());
+            up.set_real(vr, value + h);
+            down.set_real(vr, value - h);
+            let (fu, fdn) = (eval(&up), eval(&down));
+            (0..fu.len())
+                .map(|r| (fu[r] - fdn[r]) / (2.0 * h))
+                .collect::<Vec<_>>()
+        };
+        let (d1, d2) = (central(h), central(h / 2.0));
+        for r in 0..jac.rows {
+            jac.set(r, c, (4.0 * d2[r] - d1[r]) / 3.0);
+        }
+    }
+    jac
+}
+
+fn assert_jacobian_close(m: &Cyl) -> Result<(), String> {
+    let fd = jacobian_central(m);
+    let mut an = exosim::model::Jacobian::zeros(fd.rows, fd.cols);
+    assert!(m.jacobian(0.0, &mut an));
+    for r in 0..fd.rows {
+        let scale = (0..fd.cols).map(|c| fd.get(r, c).abs()).fold(0.0, f64::max);
+        for c in 0..fd.cols {
+            let (a, b) = (an.get(r, c), fd.get(r, c));
+            if (a - b).abs() > 1e-5 * b.abs() + 1e-7 * scale {
+                return Err(format!("J[{r}][{c}] analytic {a} vs finite difference {b}"));
+            }
+        }
+    }
+    Ok(())
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(200))]
+    /// Anywhere in the smooth regions (spool away from its centre switch, rod inside the stroke,
+    /// pressures above the cavitation band), the analytic Jacobian is the finite-difference one
+    /// by central differences (1e-5 relative, plus 1e-7 of the row's largest entry).
+    #[test]
+    fn analytic_jacobian_holds_at_random_operating_points(
+        u in -1.0f64..1.0, x in 0.001f64..0.049, v in -0.5f64..0.5,
+        pa in 1.0f64..200.0, pb in 1.0f64..200.0, xv in 0.05f64..1.0, sign in proptest::bool::ANY,
+        vv in -20.0f64..20.0, air in 0.0f64..0.02,
+    ) {
+        let m = Cyl {
+            u, x, v, p_a: pa * BAR, p_b: pb * BAR, x_v: if sign { xv } else { -xv }, v_v: vv,
+            air_fraction: air, ..Cyl::default()
+        };
+        proptest::prop_assert!(assert_jacobian_close(&m).is_ok(), "{:?}", assert_jacobian_close(&m));
+    }
+}

@@ -539,3 +539,28 @@ fn values_read_in_initialization_mode_are_those_of_the_initialized_model() {
     assert_eq!(f.exit_init(), fmi2OK);
     close(f.get("y"), 2.6, 1e-15, "y after initialization");
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(100))]
+    /// Any value inside a declared range is accepted and read back exactly; any value outside is
+    /// refused with a message naming the variable, and the old value stays.
+    #[test]
+    fn ranges_are_enforced_exactly(ti in -1.0f64..10.0, ni in -1.0f64..5.0, kind in 0i32..6) {
+        let f = Fmu::<Pid>::new("ranges", true);
+        for (name, v) in [("Ti", ti), ("Ni", ni)] {
+            let before = f.get_start(name);
+            let status = f.set(name, v);
+            if v >= 1e-12 {
+                proptest::prop_assert_eq!(status, fmi2OK);
+                proptest::prop_assert_eq!(f.get_start(name), v);
+            } else {
+                proptest::prop_assert_eq!(status, fmi2Error);
+                let m = f.last_message();
+                proptest::prop_assert!(m.contains(name) && m.contains("[1e-12, inf)"), "{}", m);
+                proptest::prop_assert_eq!(f.get_start(name), before);
+            }
+        }
+        let status = f.set_int("controllerType", kind);
+        proptest::prop_assert_eq!(status, if (1..=4).contains(&kind) { fmi2OK } else { fmi2Error });
+    }
+}

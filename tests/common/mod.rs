@@ -107,6 +107,29 @@ impl<M: Model> Fmu<M> {
         v
     }
 
+    /// Reads a Real in state Instantiated, where fmi2GetReal is not allowed, from a serialized
+    /// FMU state.
+    pub fn get_start(&self, name: &str) -> f64 {
+        let mut state = std::ptr::null_mut();
+        assert_eq!(
+            unsafe { x::get_fmu_state::<M>(self.c, &mut state) },
+            fmi2Status::fmi2OK
+        );
+        let mut size = 0;
+        unsafe { x::serialized_fmu_state_size::<M>(self.c, state, &mut size) };
+        let mut bytes = vec![0 as std::ffi::c_char; size];
+        unsafe { x::serialize_fmu_state::<M>(self.c, state, bytes.as_mut_ptr(), size) };
+        unsafe { x::free_fmu_state::<M>(self.c, &mut state) };
+        let text: Vec<u8> = bytes.iter().map(|&b| b as u8).collect();
+        let json: serde_json::Value = serde_json::from_slice(&text).unwrap();
+        let var = variables::<M>()
+            .into_iter()
+            .find(|v| v.name == name)
+            .unwrap();
+        let model: M = serde_json::from_value(json["snapshot"]["model"].clone()).unwrap();
+        model.get_real(var.value_reference).unwrap()
+    }
+
     pub fn step(&self, t: f64, h: f64) -> fmi2Status {
         unsafe { x::do_step::<M>(self.c, t, h, 0) }
     }

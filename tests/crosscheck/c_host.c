@@ -5,7 +5,7 @@
  *            a logged reason, and the host never crashes
  *   cycles - N instantiate/run/free cycles (run under valgrind for leaks)
  * Usage: c_host <library.so> <guid> <mode> [N]
- * Value references are looked up from the names given in environment variables VR_<name>.
+ * Value references come from environment variables VR_<name>.
  * Exit code: number of failed checks (0 = pass). */
 #include <dlfcn.h>
 #include <math.h>
@@ -106,10 +106,15 @@ int main(int argc, char **argv) {
     LOAD(GetRealOutputDerivatives); LOAD(DoStep); LOAD(CancelStep); LOAD(GetStatus);
     LOAD(GetRealStatus); LOAD(GetIntegerStatus); LOAD(GetBooleanStatus); LOAD(GetStringStatus);
 
-    const fmi2ValueReference vr_k = vr_of("k"), vr_us = vr_of("u_s"), vr_y = vr_of("y"),
-                             vr_ti = vr_of("Ti"), vr_type = vr_of("controllerType"),
-                             vr_ff = vr_of("withFeedForward"), vr_dxi = vr_of("der_x_i"),
-                             vr_xi = vr_of("x_i"), vr_ymax = vr_of("yMax");
+    /* The cycles mode runs on any FMU: it names its input, output and fixed parameter VR_input,
+       VR_output and VR_fixed. The other modes are written for the PidController. */
+    const int pid = strcmp(mode, "cycles") != 0;
+    const fmi2ValueReference vr_k = vr_of(pid ? "k" : "fixed"), vr_us = vr_of(pid ? "u_s" : "input"),
+                             vr_y = vr_of(pid ? "y" : "output"), vr_ti = pid ? vr_of("Ti") : 0,
+                             vr_type = pid ? vr_of("controllerType") : 0,
+                             vr_ff = pid ? vr_of("withFeedForward") : 0,
+                             vr_dxi = pid ? vr_of("der_x_i") : 0, vr_xi = pid ? vr_of("x_i") : 0,
+                             vr_ymax = pid ? vr_of("yMax") : 0;
     const double big = 1e6;
 
     if (strcmp(mode, "all") == 0) {

@@ -1,8 +1,9 @@
 """A bare C host built with gcc against the official FMI 2.0 headers in the fmpy wheel: two
-interleaved instances and every exported function; the abuse list; 1000 instantiate/free cycles
-under valgrind with no leak and no error."""
+interleaved instances and every exported function; the abuse list; 1000 instantiate/run/free
+cycles of every FMU under valgrind with no leak and no error."""
 import os
 import subprocess
+import zipfile
 from pathlib import Path
 
 import fmpy
@@ -56,11 +57,21 @@ def test_abuse_is_refused_with_a_reason_and_never_crashes(host, pid_env):
     assert p.stdout.count("refused as expected") == expected, p.stdout
 
 
-def test_valgrind_finds_no_leak_or_error_over_1000_cycles(host, pid_env):
+@pytest.mark.parametrize("model,names", [
+    ("PidController", {"input": "u_s", "output": "y", "fixed": "k"}),
+    ("HydraulicCylinder", {"input": "u", "output": "F", "fixed": "D_bore"}),
+])
+def test_valgrind_finds_no_leak_or_error_over_1000_cycles(host, packed, tmp_path, model, names):
     valgrind = require_tool("valgrind")
-    so, guid, env = pid_env
+    fmu = packed / f"{model}.fmu"
+    with zipfile.ZipFile(fmu) as z:
+        z.extract(f"binaries/linux64/{model}.so", tmp_path)
+    so = tmp_path / "binaries" / "linux64" / f"{model}.so"
+    vrs, guid = value_references(fmu)
+    env = dict(os.environ, **{f"VR_{role}": str(vrs[name]) for role, name in names.items()})
     p = run([valgrind, "--leak-check=full", "--show-leak-kinds=definite,indirect,possible",
              "--errors-for-leak-kinds=definite,indirect,possible", "--error-exitcode=99",
              str(host), str(so), guid, "cycles", "1000"], env, timeout=1500)
-    assert p.returncode == 0, p.stderr[-4000:]
+    assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-4000:]
     assert "ERROR SUMMARY: 0 errors" in p.stderr, p.stderr[-2000:]
+    assert "0 failures" in p.stdout, p.stdout[-2000:]
