@@ -564,3 +564,14 @@ proptest::proptest! {
         proptest::prop_assert_eq!(status, if (1..=4).contains(&kind) { fmi2OK } else { fmi2Error });
     }
 }
+
+#[test]
+fn a_co_simulation_state_is_not_restored_into_a_model_exchange_instance() {
+    let cs = Fmu::<Pid>::initialized(true, &[], &[]);
+    let me = Fmu::<Pid>::initialized(false, &[], &[]);
+    let mut state = std::ptr::null_mut();
+    assert_eq!(unsafe { x::get_fmu_state::<Pid>(cs.c, &mut state) }, fmi2OK);
+    assert_eq!(unsafe { x::set_fmu_state::<Pid>(me.c, state) }, fmi2Error);
+    assert!(me.last_message().contains("cannot be restored"));
+    unsafe { x::free_fmu_state::<Pid>(cs.c, &mut state) };
+}

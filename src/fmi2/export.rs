@@ -484,8 +484,7 @@ pub unsafe extern "C" fn set_fmu_state<M: Model>(
 ) -> fmi2Status {
     guarded::<M>(c, "fmi2SetFMUstate", mask::ANY, |inst| {
         let s = saved::<M>(state, "fmi2SetFMUstate")?;
-        inst.restore(&s.snapshot);
-        Ok(fmi2OK)
+        inst.restore(&s.snapshot)
     })
 }
 

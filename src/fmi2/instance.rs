@@ -290,9 +290,22 @@ impl<M: Model> Instance<M> {
     }
 
     /// Restores a snapshot (`fmi2SetFMUstate`, deserialization).
-    pub fn restore(&mut self, snapshot: &Snapshot<M>) {
+    pub fn restore(&mut self, snapshot: &Snapshot<M>) -> Outcome {
+        use Mode::*;
+        let cs_only = matches!(snapshot.mode, StepComplete | StepFailed);
+        let me_only = matches!(snapshot.mode, EventMode | ContinuousTimeMode);
+        if (cs_only && !self.co_simulation) || (me_only && self.co_simulation) {
+            return Err(format!(
+                "fmi2SetFMUstate: the state was saved in {:?} by a {} instance and cannot be restored \
+                 into a {} instance",
+                snapshot.mode,
+                if self.co_simulation { "Model Exchange" } else { "Co-Simulation" },
+                if self.co_simulation { "Co-Simulation" } else { "Model Exchange" }
+            ));
+        }
         self.data = snapshot.clone();
         self.outputs_valid = false;
+        Ok(fmi2Status::fmi2OK)
     }
 
     fn ensure_outputs(&mut self) {
