@@ -58,20 +58,25 @@ unsafe fn instance<M: Model>(log: &LogSink, params: &[(u32, f64)]) -> fmi2Compon
     c
 }
 
-/// Mean internal steps per communication step over 1 s, with the adapter's tolerance.
+/// One communication step of the model itself, with the adapter's tolerance.
+fn step_model<M: Model>(model: &mut M, t: f64, first: f64) -> solver::StepReport {
+    solver::integrate(
+        model,
+        t,
+        t + H,
+        instance_tolerance(DEFAULT_TOLERANCE),
+        first,
+    )
+    .unwrap()
+}
+
+/// Mean internal steps per communication step over 1 s.
 fn internal_steps<M: Model>(mut model: M, mut inputs: impl FnMut(&mut M, f64)) -> f64 {
     model.initialize(0.0).unwrap();
     let (mut t, mut first, mut steps) = (0.0, 0.0, 0usize);
     for _ in 0..1000 {
         inputs(&mut model, t);
-        let r = solver::integrate(
-            &mut model,
-            t,
-            t + H,
-            instance_tolerance(DEFAULT_TOLERANCE),
-            first,
-        )
-        .unwrap();
+        let r = step_model(&mut model, t, first);
         first = r.last_step;
         steps += r.steps;
         t += H;
@@ -129,15 +134,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             model.u_s = setpoint(t);
             model.u_m = 0.1;
-            let r = solver::integrate(
-                &mut model,
-                t,
-                t + H,
-                instance_tolerance(DEFAULT_TOLERANCE),
-                first,
-            )
-            .unwrap();
-            first = r.last_step;
+            first = step_model(&mut model, t, first).last_step;
             t += H;
             model.calculate(t);
             black_box(model.y)

@@ -352,8 +352,7 @@ fn mass_is_conserved_over_2_s_with_an_arbitrary_valve_signal() {
 
 #[test]
 fn analytic_jacobian_matches_finite_differences() {
-    // Several operating points incl. valve reversed, cavitating region, and beyond the stroke;
-    // 1e-5 relative to max(|entry|, row scale 1e-6 of the row's largest entry).
+    // Several operating points incl. valve reversed, cavitating region, and beyond the stroke.
     let points = [
         (0.4, 0.02, 0.01, 60.0, 20.0, 0.3),
         (-0.7, 0.03, -0.02, 5.0, 80.0, -0.5),
@@ -371,19 +370,11 @@ fn analytic_jacobian_matches_finite_differences() {
             v_v: 0.3,
             ..Cyl::default()
         };
+        // Forward differences from the model core: they stay on one side of the kinks
+        // (spool centre, stroke ends) as the analytic Jacobian does.
         let fd = jacobian_fd(&m, 0.0);
-        let mut an = exosim::model::Jacobian::zeros(fd.rows, fd.cols);
-        assert!(m.jacobian(0.0, &mut an));
-        for r in 0..fd.rows {
-            let scale = (0..fd.cols).map(|c| fd.get(r, c).abs()).fold(0.0, f64::max);
-            for c in 0..fd.cols {
-                let (a, b) = (an.get(r, c), fd.get(r, c));
-                assert!(
-                    (a - b).abs() <= 1e-5 * b.abs().max(1e-6 * scale).max(1e-300) + 1e-9 * scale,
-                    "J[{r}][{c}] analytic {a} vs fd {b} at {:?}",
-                    (u, x, v, pa, pb, xv)
-                );
-            }
+        if let Err(e) = compare_jacobian(&m, &fd) {
+            panic!("{e} at {:?}", (u, x, v, pa, pb, xv));
         }
     }
 }
@@ -584,8 +575,9 @@ fn jacobian_central(m: &Cyl) -> exosim::model::Jacobian {
     jac
 }
 
-fn assert_jacobian_close(m: &Cyl) -> Result<(), String> {
-    let fd = jacobian_central(m);
+/// The analytic Jacobian of `m` against `reference`: 1e-5 relative, plus 1e-7 of the row's
+/// largest entry (round-off of the differences).
+fn compare_jacobian(m: &Cyl, fd: &exosim::model::Jacobian) -> Result<(), String> {
     let mut an = exosim::model::Jacobian::zeros(fd.rows, fd.cols);
     assert!(m.jacobian(0.0, &mut an));
     for r in 0..fd.rows {
@@ -615,6 +607,7 @@ proptest::proptest! {
             u, x, v, p_a: pa * BAR, p_b: pb * BAR, x_v: if sign { xv } else { -xv }, v_v: vv,
             air_fraction: air, ..Cyl::default()
         };
-        proptest::prop_assert!(assert_jacobian_close(&m).is_ok(), "{:?}", assert_jacobian_close(&m));
+        let result = compare_jacobian(&m, &jacobian_central(&m));
+        proptest::prop_assert!(result.is_ok(), "{:?}", result);
     }
 }
