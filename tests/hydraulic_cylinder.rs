@@ -121,12 +121,13 @@ fn published_natural_frequency_77_hz_with_a_1000_lb_mass() {
         s = next;
         t += dt;
     }
-    assert!(
-        crossings.len() >= 6,
-        "{crossings:?} {s:?} force {}",
-        m.force
-    );
+    assert!(crossings.len() >= 6, "too few periods: {crossings:?}");
     let period = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+    println!(
+        "oscillation at {:.3} Hz over {} periods",
+        1.0 / period,
+        crossings.len() - 1
+    );
     rel(
         1.0 / period,
         77.03,
