@@ -7,6 +7,8 @@
 //! - [`pack`]: writes `modelDescription.xml`, the documentation page and the `.fmu` archive from
 //!   the Rust declaration.
 
+#![warn(missing_docs)]
+
 // Lets the derive macro's `::exosim::...` paths resolve inside this crate's own tests.
 extern crate self as exosim;
 

@@ -1,5 +1,7 @@
 //! The FMUs exosim builds, and the `pack` job of the `exosim` command.
 
+#![warn(missing_docs)]
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 

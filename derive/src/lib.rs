@@ -14,6 +14,8 @@
 //! The derive implements `exosim::model::ModelInterface` (variables in value-reference order,
 //! get/set dispatch, state packing), `Default` from the start values, and `VR_<FIELD>` constants.
 
+#![warn(missing_docs)]
+
 use proc_macro::TokenStream;
 use proc_macro2::TokenStream as Tokens;
 use quote::{format_ident, quote};

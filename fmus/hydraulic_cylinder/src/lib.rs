@@ -14,6 +14,8 @@
 //! ```
 //! Pressures are gauge (relative to `p_atm`); the bulk modulus uses absolute pressure.
 
+#![warn(missing_docs)]
+
 use exosim::model::{real_outputs, Jacobian, Model, ModelInfo};
 use exosim::ModelInterface;
 use serde::{Deserialize, Serialize};

@@ -14,6 +14,8 @@
 //! (direct feedthrough from all three). The integrator state `x_i` and the unlimited output
 //! `y_unlimited` are exposed for diagnosis.
 
+#![warn(missing_docs)]
+
 use exosim::model::{Jacobian, Model, ModelInfo};
 use exosim::ModelInterface;
 use serde::{Deserialize, Serialize};
