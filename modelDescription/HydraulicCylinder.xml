@@ -61,6 +61,14 @@
       <DisplayUnit name="L/min" factor="60000"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="ValveSizing">
+      <Enumeration>
+        <Item name="RatedFlow" value="1"/>
+        <Item name="OrificeArea" value="2"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Refused calls and failures (always logged, whatever loggingOn says)"/>
     <Category name="logStatusWarning" description="Warnings"/>
@@ -120,7 +128,7 @@
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="valveSizing" valueReference="12" description="Valve flow law: 1 = rated flow Q_N at dp_N per land, 2 = Cd, area gradient and spool stroke" causality="parameter" variability="fixed">
-      <Integer start="1" min="1" max="2"/>
+      <Enumeration declaredType="ValveSizing" start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="Q_N" valueReference="13" description="Rated flow of one land at full opening and pressure drop dp_N (valveSizing = 1)" causality="parameter" variability="fixed">

@@ -11,6 +11,24 @@
       <DisplayUnit name="ms" factor="1000"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Init">
+      <Enumeration>
+        <Item name="NoInit" value="1"/>
+        <Item name="SteadyState" value="2"/>
+        <Item name="InitialState" value="3"/>
+        <Item name="InitialOutput" value="4"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="SimpleController">
+      <Enumeration>
+        <Item name="P" value="1"/>
+        <Item name="PI" value="2"/>
+        <Item name="PD" value="3"/>
+        <Item name="PID" value="4"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Refused calls and failures (always logged, whatever loggingOn says)"/>
     <Category name="logStatusWarning" description="Warnings"/>
@@ -22,7 +40,7 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="controllerType" valueReference="0" description="Type of controller: 1 = P, 2 = PI, 3 = PD, 4 = PID" causality="parameter" variability="fixed">
-      <Integer start="4" min="1" max="4"/>
+      <Enumeration declaredType="SimpleController" start="4" min="1" max="4"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="k" valueReference="1" description="Gain of controller, must be non-zero" causality="parameter" variability="fixed">
@@ -70,7 +88,7 @@
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="initType" valueReference="12" description="Initialization: 1 = NoInit, 2 = SteadyState, 3 = InitialState, 4 = InitialOutput" causality="parameter" variability="fixed">
-      <Integer start="3" min="1" max="4"/>
+      <Enumeration declaredType="Init" start="3" min="1" max="4"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="xi_start" valueReference="13" description="Initial or guess value of the integrator state x_i" causality="parameter" variability="fixed">

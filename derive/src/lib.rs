@@ -10,6 +10,10 @@
 //!     pub x: f64,
 //! }
 //! ```
+//! Keys: `name`, `causality`, `variability`, `initial`, `unit`, `display_unit`, `start`, `min`,
+//! `max`, `nominal`, `description`, `state` (a continuous state; adds `der(<name>)`), `depends`
+//! (for outputs: the inputs and states it depends on), `enumeration` + `items` (an `i32` that
+//! takes named values 1, 2, ...: `enumeration = "Init", items = "NoInit SteadyState"`).
 //! Fields without `#[var]` are internal: not visible to FMI, but part of the saved state.
 //! The derive implements `exosim::model::ModelInterface` (variables in value-reference order,
 //! get/set dispatch, state packing), `Default` from the start values, and `VR_<FIELD>` constants.
@@ -44,6 +48,7 @@ struct Var {
     description: String,
     state: bool,
     depends: Option<Vec<String>>,
+    enumeration: Option<(String, Vec<String>)>,
 }
 
 /// Derives `exosim::model::ModelInterface` from `#[var(...)]` field attributes.
@@ -90,7 +95,10 @@ fn parse_var(field: &syn::Field, attr: &syn::Attribute) -> syn::Result<Var> {
         description: String::new(),
         state: false,
         depends: None,
+        enumeration: None,
     };
+    let mut items: Option<Vec<String>> = None;
+    let mut enum_name: Option<String> = None;
     attr.parse_nested_meta(|meta| {
         let key = meta
             .path
@@ -118,6 +126,16 @@ fn parse_var(field: &syn::Field, attr: &syn::Attribute) -> syn::Result<Var> {
                         .collect(),
                 )
             }
+            "enumeration" => enum_name = Some(string(&meta)?),
+            "items" => {
+                items = Some(
+                    string(&meta)?
+                        .split([' ', ','])
+                        .filter(|s| !s.is_empty())
+                        .map(str::to_owned)
+                        .collect(),
+                )
+            }
             "start" => v.start = Some(meta.value()?.parse()?),
             "min" => v.min = Some(meta.value()?.parse()?),
             "max" => v.max = Some(meta.value()?.parse()?),
@@ -126,6 +144,21 @@ fn parse_var(field: &syn::Field, attr: &syn::Attribute) -> syn::Result<Var> {
         }
         Ok(())
     })?;
+    match (enum_name, items) {
+        (Some(name), Some(items)) if v.kind == Kind::Integer && !items.is_empty() => {
+            let n = items.len();
+            v.min = Some(syn::parse_quote!(1));
+            v.max = Some(syn::parse_str(&n.to_string())?);
+            v.enumeration = Some((name, items));
+        }
+        (None, None) => {}
+        _ => {
+            return Err(syn::Error::new_spanned(
+                &field.ty,
+                "an enumeration needs an i32 field, `enumeration = \"TypeName\"` and `items = \"A B ...\"`",
+            ))
+        }
+    }
     if v.state && v.kind != Kind::Real {
         return Err(syn::Error::new_spanned(
             &field.ty,
@@ -265,6 +298,12 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
             Some(d) => quote!(::core::option::Option::Some(&[#(#d),*])),
             None => quote!(::core::option::Option::None),
         };
+        let enumeration = match &v.enumeration {
+            Some((name, items)) => quote!(::core::option::Option::Some(
+                &#m::Enumeration { name: #name, items: &[#(#items),*] }
+            )),
+            None => quote!(::core::option::Option::None),
+        };
         decls.push(quote! {
             #m::Variable {
                 name: #vname, value_reference: #vr32, kind: #kind, causality: #causality,
@@ -272,6 +311,7 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
                 display_unit: #display_unit, start: #start, min: #min, max: #max,
                 nominal: #nominal, description: #description, state_index: #si,
                 derivative_of: ::core::option::Option::None, depends_on: #depends,
+                enumeration: #enumeration,
             }
         });
         let cname = format_ident!("VR_{}", field.to_string().to_uppercase());
@@ -319,6 +359,7 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
                 state_index: ::core::option::Option::None,
                 derivative_of: ::core::option::Option::Some(#vr32),
                 depends_on: ::core::option::Option::None,
+                enumeration: ::core::option::Option::None,
             }
         });
         state_vrs.push(quote!(#vr32));

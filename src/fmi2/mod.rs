@@ -68,6 +68,7 @@ pub fn variables<M: Model>() -> Vec<Variable> {
             state_index: None,
             derivative_of: None,
             depends_on: None,
+            enumeration: None,
         });
     }
     vars

@@ -99,6 +99,17 @@ pub struct Variable {
     pub derivative_of: Option<u32>,
     /// For outputs: names of the inputs and states it depends on (`None`: on all of them).
     pub depends_on: Option<&'static [&'static str]>,
+    /// For Integer variables that take named values: the enumeration type (values 1, 2, ...).
+    pub enumeration: Option<&'static Enumeration>,
+}
+
+/// A named set of Integer values 1, 2, ... (an FMI `Enumeration` type, a Modelica enumeration).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Enumeration {
+    /// Type name, e.g. `SimpleController`.
+    pub name: &'static str,
+    /// Item names in value order: item `i` has value `i + 1`.
+    pub items: &'static [&'static str],
 }
 
 impl Variable {

@@ -11,7 +11,7 @@ use quick_xml::Writer;
 
 use crate::fmi2::{self, LOG_CATEGORIES};
 use crate::model::units::{self, BASE_NAMES};
-use crate::model::{Causality, Initial, Model, Variable, VariableType};
+use crate::model::{Causality, Enumeration, Initial, Model, Variable, VariableType};
 
 /// What the packer needs to know about one FMU crate.
 #[derive(Clone, Copy)]
@@ -129,6 +129,24 @@ pub fn check_declaration(vars: &[Variable]) -> Result<(), String> {
                 problems.push(format!("{}: start {s} > max {b}", v.name));
             }
         }
+        if let Some(e) = v.enumeration {
+            if vars
+                .iter()
+                .filter_map(|o| o.enumeration)
+                .any(|o| o.name == e.name && o != e)
+            {
+                problems.push(format!(
+                    "{}: enumeration {} is declared with other items elsewhere",
+                    v.name, e.name
+                ));
+            }
+            if v.kind != VariableType::Integer {
+                problems.push(format!(
+                    "{}: only Integer variables can be enumerations",
+                    v.name
+                ));
+            }
+        }
         for d in v.depends_on.unwrap_or(&[]) {
             if !vars.iter().any(|o| {
                 o.name == *d && (o.causality == Causality::Input || o.state_index.is_some())
@@ -242,6 +260,27 @@ pub fn model_description<M: Model>() -> Result<String, String> {
         close(&mut w, "UnitDefinitions");
     }
 
+    let mut enumerations: Vec<&Enumeration> = vars.iter().filter_map(|v| v.enumeration).collect();
+    enumerations.sort_by_key(|e| e.name);
+    enumerations.dedup_by_key(|e| e.name);
+    if !enumerations.is_empty() {
+        open(&mut w, "TypeDefinitions", &[]);
+        for e in enumerations {
+            open(&mut w, "SimpleType", &[("name", e.name.into())]);
+            open(&mut w, "Enumeration", &[]);
+            for (i, item) in e.items.iter().enumerate() {
+                empty(
+                    &mut w,
+                    "Item",
+                    &[("name", item.to_string()), ("value", (i + 1).to_string())],
+                );
+            }
+            close(&mut w, "Enumeration");
+            close(&mut w, "SimpleType");
+        }
+        close(&mut w, "TypeDefinitions");
+    }
+
     open(&mut w, "LogCategories", &[]);
     for (name, description) in LOG_CATEGORIES {
         empty(
@@ -289,6 +328,9 @@ pub fn model_description<M: Model>() -> Result<String, String> {
         .expect("writing to memory");
         open(&mut w, "ScalarVariable", &a);
         let mut t: Vec<(&str, String)> = Vec::new();
+        if let Some(e) = v.enumeration {
+            t.push(("declaredType", e.name.to_string()));
+        }
         if v.kind == VariableType::Real {
             if let Some(u) = v.unit {
                 t.push(("unit", u.into()));
@@ -330,10 +372,11 @@ pub fn model_description<M: Model>() -> Result<String, String> {
                 t.push(("nominal", num(n)));
             }
         }
-        let tag = match v.kind {
-            VariableType::Real => "Real",
-            VariableType::Integer => "Integer",
-            VariableType::Boolean => "Boolean",
+        let tag = match (v.kind, v.enumeration) {
+            (VariableType::Integer, Some(_)) => "Enumeration",
+            (VariableType::Real, _) => "Real",
+            (VariableType::Integer, None) => "Integer",
+            (VariableType::Boolean, _) => "Boolean",
         };
         empty(&mut w, tag, &t);
         close(&mut w, "ScalarVariable");
@@ -431,7 +474,18 @@ fn rows<M: Model>() -> Vec<[String; 7]> {
             [
                 v.name.to_string(),
                 causality_name(v.causality).to_string(),
-                format!("{:?}", v.kind),
+                match v.enumeration {
+                    Some(e) => {
+                        let items: Vec<String> = e
+                            .items
+                            .iter()
+                            .enumerate()
+                            .map(|(i, n)| format!("{}={n}", i + 1))
+                            .collect();
+                        format!("Enumeration {} ({})", e.name, items.join(", "))
+                    }
+                    None => format!("{:?}", v.kind),
+                },
                 unit,
                 start_text(v),
                 range_text(v),

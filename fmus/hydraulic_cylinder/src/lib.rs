@@ -247,9 +247,9 @@ pub struct HydraulicCylinder {
     #[var(
         name = "valveSizing",
         causality = "parameter",
+        enumeration = "ValveSizing",
+        items = "RatedFlow OrificeArea",
         start = 1,
-        min = 1,
-        max = 2,
         description = "Valve flow law: 1 = rated flow Q_N at dp_N per land, 2 = Cd, area gradient and spool stroke"
     )]
     pub valve_sizing: i32,

@@ -52,9 +52,9 @@ pub struct PidController {
     #[var(
         name = "controllerType",
         causality = "parameter",
+        enumeration = "SimpleController",
+        items = "P PI PD PID",
         start = 4,
-        min = 1,
-        max = 4,
         description = "Type of controller: 1 = P, 2 = PI, 3 = PD, 4 = PID"
     )]
     pub controller_type: i32,
@@ -161,9 +161,9 @@ pub struct PidController {
     #[var(
         name = "initType",
         causality = "parameter",
+        enumeration = "Init",
+        items = "NoInit SteadyState InitialState InitialOutput",
         start = 3,
-        min = 1,
-        max = 4,
         description = "Initialization: 1 = NoInit, 2 = SteadyState, 3 = InitialState, 4 = InitialOutput"
     )]
     pub init_type: i32,
