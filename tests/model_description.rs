@@ -67,3 +67,17 @@ fn readme_interface_tables_are_up_to_date() {
         );
     }
 }
+
+#[test]
+fn every_checked_in_model_description_belongs_to_an_fmu() {
+    let dir = exosim_cli::workspace_root().join("modelDescription");
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let stem = path.file_stem().unwrap().to_string_lossy().into_owned();
+        assert!(
+            exosim_cli::find(&stem).is_some(),
+            "{} has no FMU in cli/src/lib.rs FMUS",
+            path.display()
+        );
+    }
+}

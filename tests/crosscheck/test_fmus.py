@@ -8,7 +8,9 @@ from fmpy.validation import validate_fmu
 
 from conftest import ROOT, require_tool
 
-MODELS = ["PidController", "HydraulicCylinder"]
+# Every FMU with a checked-in model description (the Rust test keeps that list complete).
+MODELS = sorted(p.stem for p in (ROOT / "modelDescription").glob("*.xml"))
+assert MODELS, "no modelDescription/*.xml"
 ALLOWED = ("linux-vdso", "libc.so", "libm.so", "libgcc_s.so", "libpthread.so", "libdl.so", "ld-linux",
            "/lib64/ld-linux")
 
