@@ -15,7 +15,8 @@ use exosim::fmi2::abi::*;
 use exosim::fmi2::export as x;
 use exosim::fmi2::{guid, instance_tolerance, DEFAULT_TOLERANCE};
 use exosim::import::logger::LogSink;
-use exosim::model::{solver, Model, ModelInterface};
+use exosim::model::solver::{self, Method};
+use exosim::model::{Model, ModelInterface};
 use hydraulic_cylinder::HydraulicCylinder as Cyl;
 use pid_controller::PidController as Pid;
 
@@ -58,25 +59,28 @@ unsafe fn instance<M: Model>(log: &LogSink, params: &[(u32, f64)]) -> fmi2Compon
     c
 }
 
-/// One communication step of the model itself, with the adapter's tolerance.
+/// One communication step of the model itself, with the adapter's method and tolerance.
 fn step_model<M: Model>(model: &mut M, t: f64, first: f64) -> solver::StepReport {
-    solver::integrate(
-        model,
-        t,
-        t + H,
-        instance_tolerance(DEFAULT_TOLERANCE),
-        first,
-    )
-    .unwrap()
+    step_with(M::INTEGRATOR, model, t, first)
+}
+
+/// One communication step with a chosen diffsol method.
+fn step_with<M: Model>(method: Method, model: &mut M, t: f64, first: f64) -> solver::StepReport {
+    let rtol = instance_tolerance(DEFAULT_TOLERANCE);
+    solver::integrate_with(method, model, t, t + H, rtol, first).unwrap()
 }
 
 /// Mean internal steps per communication step over 1 s.
-fn internal_steps<M: Model>(mut model: M, mut inputs: impl FnMut(&mut M, f64)) -> f64 {
+fn internal_steps<M: Model>(
+    method: Method,
+    mut model: M,
+    mut inputs: impl FnMut(&mut M, f64),
+) -> f64 {
     model.initialize(0.0).unwrap();
     let (mut t, mut first, mut steps) = (0.0, 0.0, 0usize);
     for _ in 0..1000 {
         inputs(&mut model, t);
-        let r = step_model(&mut model, t, first);
+        let r = step_with(method, &mut model, t, first);
         first = r.last_step;
         steps += r.steps;
         t += H;
@@ -117,11 +121,11 @@ fn bench(c: &mut Criterion) {
     let mut pid = Pid::default();
     pid.set_real(Pid::VR_Y_MAX, 1e6);
     pid.set_real(Pid::VR_K, 2.0);
-    let n_pid = internal_steps(pid.clone(), |m, t| {
+    let n_pid = internal_steps(Pid::INTEGRATOR, pid.clone(), |m, t| {
         m.u_s = setpoint(t);
         m.u_m = 0.1;
     });
-    let n_cyl = internal_steps(Cyl::default(), |m, t| {
+    let n_cyl = internal_steps(Cyl::INTEGRATOR, Cyl::default(), |m, t| {
         [m.u, m.x, m.v] = motion(t);
     });
     println!("internal steps per 1 ms communication step: PidController {n_pid:.2}, HydraulicCylinder {n_cyl:.2}");
@@ -160,6 +164,28 @@ fn bench(c: &mut Criterion) {
         motion,
         Cyl::VR_FORCE,
     );
+    group.finish();
+
+    // The method choice of src/model/solver.rs, on the stiff model: diffsol's three stiff
+    // schemes restarted per communication step, same tolerance, same motion.
+    let mut group = c.benchmark_group("hydraulic_method_1ms");
+    for method in [Method::Esdirk34, Method::TrBdf2, Method::Bdf] {
+        let steps = internal_steps(method, Cyl::default(), |m, t| {
+            [m.u, m.x, m.v] = motion(t);
+        });
+        println!("HydraulicCylinder with {method:?}: {steps:.2} internal steps per 1 ms step");
+        let mut model = Cyl::default();
+        model.initialize(0.0).unwrap();
+        let (mut t, mut first) = (0.0, 0.0);
+        group.bench_function(format!("{method:?}"), |b| {
+            b.iter(|| {
+                [model.u, model.x, model.v] = motion(t);
+                first = step_with(method, &mut model, t, first).last_step;
+                t += H;
+                black_box(model.p_a)
+            })
+        });
+    }
     group.finish();
 }
 

@@ -468,6 +468,12 @@ fn logging_obeys_logging_on_and_categories() {
         !m.is_empty() && m.iter().all(|r| r.category == "logSolver"),
         "{m:?}"
     );
+    assert_eq!(unsafe { x::terminate::<Pid>(f.c) }, fmi2OK);
+    let m = f.last_message();
+    assert!(
+        m.contains("4 communication steps") && m.contains("internal steps"),
+        "{m}"
+    );
     let bad = [c"noSuchCategory".as_ptr()];
     assert_eq!(
         unsafe { x::set_debug_logging::<Pid>(f.c, 1, 1, bad.as_ptr()) },

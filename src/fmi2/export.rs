@@ -292,10 +292,7 @@ pub unsafe extern "C" fn exit_initialization_mode<M: Model>(c: fmi2Component) ->
 
 /// `fmi2Terminate`.
 pub unsafe extern "C" fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
-    guarded::<M>(c, "fmi2Terminate", mask::TERMINATE, |inst| {
-        inst.data.mode = Mode::Terminated;
-        Ok(fmi2OK)
-    })
+    guarded::<M>(c, "fmi2Terminate", mask::TERMINATE, |inst| inst.terminate())
 }
 
 /// `fmi2Reset`.

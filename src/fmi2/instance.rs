@@ -282,6 +282,25 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// `fmi2Terminate`: logs the integrator totals (category logSolver).
+    pub fn terminate(&mut self) -> Outcome {
+        self.data.mode = Mode::Terminated;
+        let t = self.totals;
+        if self.co_simulation && self.category_enabled("logSolver") {
+            let per_step = t.internal_steps as f64 / (t.communication_steps.max(1) as f64);
+            self.log(
+                fmi2Status::fmi2OK,
+                "logSolver",
+                &format!(
+                    "fmi2Terminate at t = {}: {} communication steps, {} internal steps \
+                     ({per_step:.2} per communication step), {} rejected",
+                    self.data.time, t.communication_steps, t.internal_steps, t.rejected_steps
+                ),
+            );
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
     /// `fmi2EnterInitializationMode`.
     pub fn enter_initialization(&mut self) -> Outcome {
         self.data.mode = Mode::InitializationMode;

@@ -272,6 +272,10 @@ pub trait Model:
     /// Name, description, equations and default experiment.
     const INFO: ModelInfo;
 
+    /// The stiff method that integrates this model inside co-simulation steps (chosen per model
+    /// by measurement: `cargo bench --bench cs_step`).
+    const INTEGRATOR: solver::Method = solver::Method::Esdirk34;
+
     /// Checks parameters that depend on each other (single-variable ranges are checked from the
     /// declaration already). The error text names the parameter, its value and what is allowed.
     fn validate(&self) -> Result<(), String> {

@@ -1,15 +1,17 @@
 //! Error-controlled stiff integration of a model over one communication step.
 //!
-//! Method: diffsol's ESDIRK34 (L-stable, stiffly accurate, embedded 3rd/4th order error estimate)
-//! on nalgebra dense matrices with LU, started afresh at every communication point. Why:
+//! diffsol's L-stable stiff schemes on nalgebra dense matrices with LU, started afresh at every
+//! communication point; each model names its scheme in [`Model::INTEGRATOR`]. Why:
 //! - the hydraulic models have eigenvalues near -1e4 1/s, so the method must be L-stable; an
 //!   explicit method would need steps below 0.1 ms whatever the accuracy asks;
-//! - the inputs of a co-simulation step jump at every communication point, so multistep history
-//!   (BDF) is stale there; a one-step method restarted per step loses nothing, and measured on this
-//!   machine kind it was the fastest of diffsol's schemes for this use (about 9 us per 1 ms step of a
-//!   two-state stiff problem, against 10 us for restarted BDF and 14-15 us for a kept solver);
-//! - restarting makes the FMU state exactly the model state plus the suggested first step size, so
-//!   `fmi2GetFMUstate`/`fmi2SetFMUstate` restore the continuation bit for bit.
+//! - the inputs of a co-simulation step jump at every communication point, so history from before
+//!   it is stale; restarting loses nothing, was faster than a kept solver in numerics.md, and makes
+//!   the FMU state exactly the model state plus the suggested first step size, so
+//!   `fmi2GetFMUstate`/`fmi2SetFMUstate` restore the continuation bit for bit;
+//! - which scheme is fastest depends on the model (measured here, 1 ms steps, local rtol 1e-9):
+//!   ESDIRK34 (the default) takes 1.1 internal steps per step on the PID, where restarted BDF takes
+//!   15-23; on the hydraulic cylinder restarted BDF is both cheaper (about 23 against 36 us per
+//!   step) and 20 times closer to a tight reference than ESDIRK34, so that model uses BDF.
 //!
 //! The Jacobian-vector product the Newton iteration needs comes from the model's analytic
 //! Jacobian when it has one, else from a directional finite difference.
@@ -37,8 +39,7 @@ pub struct StepReport {
 /// Largest number of internal steps one communication step may take.
 pub const MAX_INTERNAL_STEPS: usize = 200_000;
 
-/// diffsol's stiff one-step and multistep schemes (for comparison in tests and benchmarks; the
-/// adapter uses [`Method::Esdirk34`]).
+/// diffsol's stiff one-step and multistep schemes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Method {
     /// ESDIRK34: 4 stages, order 3 with an embedded order-4 estimate, L-stable.
@@ -49,8 +50,9 @@ pub enum Method {
     Bdf,
 }
 
-/// Integrates the model's continuous states from `t0` to `t1` with inputs held at their current
-/// values, to relative tolerance `rtol` (absolute tolerance `rtol * nominal` per state).
+/// Integrates the model's continuous states from `t0` to `t1` with the model's method
+/// ([`Model::INTEGRATOR`]), inputs held at their current values, to relative tolerance `rtol`
+/// (absolute tolerance `rtol * nominal` per state).
 ///
 /// `first_step` is the suggested first internal step (0: let the method choose from `t1 - t0`).
 /// On success the model holds the states at `t1`; on failure it is unchanged and the error says why.
@@ -61,7 +63,7 @@ pub fn integrate<M: Model>(
     rtol: f64,
     first_step: f64,
 ) -> Result<StepReport, String> {
-    integrate_with(Method::Esdirk34, model, t0, t1, rtol, first_step)
+    integrate_with(M::INTEGRATOR, model, t0, t1, rtol, first_step)
 }
 
 /// [`integrate`] with a chosen method.

@@ -534,8 +534,9 @@ pub fn documentation<M: Model>() -> String {
         s,
         "<p>FMI 2.0, Model Exchange and Co-Simulation in one binary. In Co-Simulation the inputs are held \
          constant over each communication step and the states are integrated by an L-stable, \
-         error-controlled ESDIRK method to the relative tolerance <code>{}</code> (default {}). \
+         error-controlled method (diffsol {:?}) to the relative tolerance <code>{}</code> (default {}). \
          Exported by exosim {}.</p>",
+        M::INTEGRATOR,
         fmi2::TOLERANCE_NAME,
         fmi2::DEFAULT_TOLERANCE,
         env!("CARGO_PKG_VERSION")

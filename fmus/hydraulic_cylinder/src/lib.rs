@@ -16,6 +16,7 @@
 
 #![warn(missing_docs)]
 
+use exosim::model::solver::Method;
 use exosim::model::{real_outputs, Jacobian, Model, ModelInfo};
 use exosim::ModelInterface;
 use serde::{Deserialize, Serialize};
@@ -846,6 +847,10 @@ impl Model for HydraulicCylinder {
         ],
         default_experiment: (0.0, 1.0, 1e-3),
     };
+
+    /// Restarted BDF: on this model cheaper per communication step and closer to a tight
+    /// reference than ESDIRK34 at the same tolerance (`cargo bench --bench cs_step`).
+    const INTEGRATOR: Method = Method::Bdf;
 
     fn validate(&self) -> Result<(), String> {
         if self.d_rod >= self.d_bore {
