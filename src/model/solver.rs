@@ -97,13 +97,14 @@ pub fn integrate_with<M: Model>(
     let analytic = model.jacobian(t0, &mut probe);
     // Scratch shared by the closures: a model copy to evaluate at trial states, the Jacobian
     // with the (t, x) it was evaluated at (diffsol asks for J*v once per column, so one
-    // evaluation serves them all), and a derivative buffer.
-    let work = RefCell::new((
-        model.clone(),
-        probe,
-        (f64::NAN, vec![f64::NAN; n]),
-        vec![0.0; n],
-    ));
+    // evaluation serves them all; the probe above already holds it at (t0, x0)), and a
+    // derivative buffer.
+    let evaluated_at = if analytic {
+        (t0, x0.clone())
+    } else {
+        (f64::NAN, vec![f64::NAN; n])
+    };
+    let work = RefCell::new((model.clone(), probe, evaluated_at, vec![0.0; n]));
 
     let rhs = |x: &[f64], _p: &[f64], t: f64, y: &mut [f64]| {
         let mut w = work.borrow_mut();
