@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PidController" guid="{b635e6aa-0652-0eb5-bdc5-9346826481c4}" description="PID controller with limited output, anti-windup compensation, setpoint weighting and optional feed-forward: the behaviour of Modelica.Blocks.Continuous.LimPID." generationTool="exosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PidController" guid="{f0404bc2-606a-117d-1566-fd1a30d0d2a8}" description="PID controller with limited output, anti-windup compensation, setpoint weighting and optional feed-forward: the behaviour of Modelica.Blocks.Continuous.LimPID." generationTool="exosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PidController" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <CoSimulation modelIdentifier="PidController" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
@@ -47,7 +47,7 @@
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="k" valueReference="1" description="Gain of controller, must be non-zero" causality="parameter" variability="fixed">
-      <Real unit="1" start="1"/>
+      <Real start="1"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="Ti" valueReference="2" description="Time constant of the integrator" causality="parameter" variability="fixed">
@@ -59,7 +59,7 @@
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="yMax" valueReference="4" description="Upper limit of output" causality="parameter" variability="fixed">
-      <Real unit="1" start="1"/>
+      <Real start="1"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="symmetricLimits" valueReference="5" description="true: yMin = -yMax (the yMin parameter is ignored); false: yMin as given" causality="parameter" variability="fixed">
@@ -67,7 +67,7 @@
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="yMin" valueReference="6" description="Lower limit of output (used only when symmetricLimits = false)" causality="parameter" variability="fixed">
-      <Real unit="1" start="-1"/>
+      <Real start="-1"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="wp" valueReference="7" description="Set-point weight for the proportional block (0..1)" causality="parameter" variability="fixed">
@@ -91,7 +91,7 @@
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="kFF" valueReference="12" description="Gain of the feed-forward input" causality="parameter" variability="fixed">
-      <Real unit="1" start="1"/>
+      <Real start="1"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="initType" valueReference="13" description="Initialization: 1 = NoInit, 2 = SteadyState, 3 = InitialState, 4 = InitialOutput" causality="parameter" variability="fixed">
@@ -99,35 +99,35 @@
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="xi_start" valueReference="14" description="Initial or guess value of the integrator state x_i" causality="parameter" variability="fixed">
-      <Real unit="1" start="0"/>
+      <Real start="0"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="xd_start" valueReference="15" description="Initial or guess value of the derivative filter state x_d" causality="parameter" variability="fixed">
-      <Real unit="1" start="0"/>
+      <Real start="0"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="y_start" valueReference="16" description="Initial value of the output (initType = InitialOutput)" causality="parameter" variability="fixed">
-      <Real unit="1" start="0"/>
+      <Real start="0"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="u_s" valueReference="17" description="Connector of setpoint input signal" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real start="0"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="u_m" valueReference="18" description="Connector of measurement input signal" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real start="0"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="u_ff" valueReference="19" description="Optional connector of feed-forward input signal" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+      <Real start="0"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="y" valueReference="20" description="Connector of actuator output signal" causality="output" variability="continuous">
-      <Real unit="1"/>
+      <Real/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="y_unlimited" valueReference="21" description="Controller output before the limiter (includes feed-forward)" causality="output" variability="continuous">
-      <Real unit="1"/>
+      <Real/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="x_i" valueReference="22" description="State of the integrator (output of the I block before the gain k)" causality="local" variability="continuous" initial="calculated">

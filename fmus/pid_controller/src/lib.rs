@@ -58,11 +58,10 @@ pub struct PidController {
         description = "Type of controller: 1 = P, 2 = PI, 3 = PD, 4 = PID"
     )]
     pub controller_type: i32,
-    /// Gain [1].
+    /// Gain (unit: output per unit of the control error).
     #[var(
         name = "k",
         causality = "parameter",
-        unit = "1",
         start = 1.0,
         description = "Gain of controller, must be non-zero"
     )]
@@ -91,7 +90,6 @@ pub struct PidController {
     #[var(
         name = "yMax",
         causality = "parameter",
-        unit = "1",
         start = 1.0,
         description = "Upper limit of output"
     )]
@@ -108,7 +106,6 @@ pub struct PidController {
     #[var(
         name = "yMin",
         causality = "parameter",
-        unit = "1",
         start = -1.0,
         description = "Lower limit of output (used only when symmetricLimits = false)"
     )]
@@ -165,7 +162,6 @@ pub struct PidController {
     #[var(
         name = "kFF",
         causality = "parameter",
-        unit = "1",
         start = 1.0,
         description = "Gain of the feed-forward input"
     )]
@@ -184,7 +180,6 @@ pub struct PidController {
     #[var(
         name = "xi_start",
         causality = "parameter",
-        unit = "1",
         start = 0.0,
         description = "Initial or guess value of the integrator state x_i"
     )]
@@ -193,7 +188,6 @@ pub struct PidController {
     #[var(
         name = "xd_start",
         causality = "parameter",
-        unit = "1",
         start = 0.0,
         description = "Initial or guess value of the derivative filter state x_d"
     )]
@@ -202,7 +196,6 @@ pub struct PidController {
     #[var(
         name = "y_start",
         causality = "parameter",
-        unit = "1",
         start = 0.0,
         description = "Initial value of the output (initType = InitialOutput)"
     )]
@@ -211,7 +204,6 @@ pub struct PidController {
     #[var(
         name = "u_s",
         causality = "input",
-        unit = "1",
         start = 0.0,
         description = "Connector of setpoint input signal"
     )]
@@ -220,7 +212,6 @@ pub struct PidController {
     #[var(
         name = "u_m",
         causality = "input",
-        unit = "1",
         start = 0.0,
         description = "Connector of measurement input signal"
     )]
@@ -229,7 +220,6 @@ pub struct PidController {
     #[var(
         name = "u_ff",
         causality = "input",
-        unit = "1",
         start = 0.0,
         description = "Optional connector of feed-forward input signal"
     )]
@@ -238,7 +228,6 @@ pub struct PidController {
     #[var(
         name = "y",
         causality = "output",
-        unit = "1",
         depends = "u_s u_m u_ff x_i x_d",
         description = "Connector of actuator output signal"
     )]
@@ -247,7 +236,6 @@ pub struct PidController {
     #[var(
         name = "y_unlimited",
         causality = "output",
-        unit = "1",
         depends = "u_s u_m u_ff x_i x_d",
         description = "Controller output before the limiter (includes feed-forward)"
     )]
