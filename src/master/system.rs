@@ -1454,7 +1454,7 @@ impl System {
     }
 
     /// Orders components for Gauss-Seidel and finds algebraic loops. A connection into an input
-    /// that some output of its component depends on directly (feedthrough) must be computed
+    /// that some connected output of its component depends on directly (feedthrough) must be computed
     /// before that component ("strong" edge); one into an input without feedthrough (a body's
     /// force input) may use the previous value. Components are ordered topologically by the
     /// strong edges; among the components free to go, bodies (a connected input in units of
@@ -1464,7 +1464,13 @@ impl System {
         let mut strong: Vec<Vec<usize>> = vec![Vec::new(); n];
         let mut edge_vars: HashMap<(usize, usize), Vec<String>> = HashMap::new();
         for c in &self.connections {
-            if c.from == c.to || feeds_through(&self.components[c.to], &c.to_var) {
+            let used: Vec<&str> = self
+                .connections
+                .iter()
+                .filter(|d| d.from == c.to)
+                .map(|d| d.from_var.as_str())
+                .collect();
+            if c.from == c.to || feeds_through(&self.components[c.to], &c.to_var, &used) {
                 strong[c.from].push(c.to);
                 edge_vars.entry((c.from, c.to)).or_default().push(format!(
                     "{} -> {}",
@@ -1536,20 +1542,28 @@ impl System {
 
 /// Whether some output of `component` depends directly on its input `input` (from the
 /// ModelStructure; an output without a dependencies attribute may depend on every input).
-fn feeds_through(component: &Component, input: &str) -> bool {
+/// Whether one of `connected` (outputs of `component` that feed a connection) depends directly
+/// on `input`. Outputs that feed nothing cannot close a loop (a body's muscle torque depends on
+/// its actuator torque input, but nothing reads it back).
+fn feeds_through(component: &Component, input: &str, connected: &[&str]) -> bool {
     let md = &component.fmu.description;
     let Some(index) = md.index_of(input) else {
         return true;
     };
+    let is_connected = |i: usize| connected.contains(&md.variables[i].name.as_str());
     if md.outputs.is_empty() {
         return md
             .variables
             .iter()
-            .any(|v| v.causality == Causality::Output);
+            .enumerate()
+            .any(|(i, v)| v.causality == Causality::Output && is_connected(i));
     }
-    md.outputs.iter().any(|o| match &o.dependencies {
-        None => true,
-        Some(d) => d.contains(&index),
+    md.outputs.iter().any(|o| {
+        is_connected(o.index)
+            && match &o.dependencies {
+                None => true,
+                Some(d) => d.contains(&index),
+            }
     })
 }
 
