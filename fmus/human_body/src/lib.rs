@@ -836,6 +836,15 @@ pub struct HumanBody {
         description = "Torque of a rotary actuator at the ankle (positive: dorsiflexion (shank forward of vertical))"
     )]
     pub ankle_tau_in: f64,
+    /// Torque of a second rotary actuator at the ankle (the other side's unit), added to ankle.tau_in [N.m].
+    #[var(
+        name = "ankle.tau_in2",
+        causality = "input",
+        unit = "N.m",
+        start = 0.0,
+        description = "Torque of a second rotary actuator at the ankle (e.g. the other leg's unit), added to ankle.tau_in"
+    )]
+    pub ankle_tau_in2: f64,
     /// Angle of the ankle when ankle.law = Input [rad].
     #[var(
         name = "ankle.q_in",
@@ -868,6 +877,7 @@ pub struct HumanBody {
     #[var(
         name = "ankle.q",
         causality = "output",
+        depends = "ankle.q_free ankle.q_in",
         unit = "rad",
         display_unit = "deg",
         description = "Angle of the ankle (positive: dorsiflexion (shank forward of vertical))"
@@ -877,6 +887,7 @@ pub struct HumanBody {
     #[var(
         name = "ankle.w",
         causality = "output",
+        depends = "ankle.w_free ankle.w_in",
         unit = "rad/s",
         description = "Angular speed of the ankle"
     )]
@@ -897,12 +908,12 @@ pub struct HumanBody {
         description = "Total torque the ankle needs for the motion: M(q) a + C(q, w) + G(q) + damping*w (generalized force of ankle.q)"
     )]
     pub ankle_tau: f64,
-    /// Torque supplied by the actuators at the ankle: ankle.tau_in + linear actuator force x moment arm [N.m].
+    /// Torque supplied by the actuators at the ankle: ankle.tau_in + ankle.tau_in2 + linear actuator force x moment arm [N.m].
     #[var(
         name = "ankle.tau_act",
         causality = "output",
         unit = "N.m",
-        description = "Torque supplied by the actuators at the ankle: ankle.tau_in + linear actuator force x moment arm"
+        description = "Torque supplied by the actuators at the ankle: ankle.tau_in + ankle.tau_in2 + linear actuator force x moment arm"
     )]
     pub ankle_tau_act: f64,
     /// Muscle torque the wearer still supplies at the ankle: tau - tau_act (0 when free) [N.m].
@@ -1020,6 +1031,15 @@ pub struct HumanBody {
         description = "Torque of a rotary actuator at the knee (positive: flexion)"
     )]
     pub knee_tau_in: f64,
+    /// Torque of a second rotary actuator at the knee (the other side's unit), added to knee.tau_in [N.m].
+    #[var(
+        name = "knee.tau_in2",
+        causality = "input",
+        unit = "N.m",
+        start = 0.0,
+        description = "Torque of a second rotary actuator at the knee (e.g. the other leg's unit), added to knee.tau_in"
+    )]
+    pub knee_tau_in2: f64,
     /// Angle of the knee when knee.law = Input [rad].
     #[var(
         name = "knee.q_in",
@@ -1052,6 +1072,7 @@ pub struct HumanBody {
     #[var(
         name = "knee.q",
         causality = "output",
+        depends = "knee.q_free knee.q_in",
         unit = "rad",
         display_unit = "deg",
         description = "Angle of the knee (positive: flexion)"
@@ -1061,6 +1082,7 @@ pub struct HumanBody {
     #[var(
         name = "knee.w",
         causality = "output",
+        depends = "knee.w_free knee.w_in",
         unit = "rad/s",
         description = "Angular speed of the knee"
     )]
@@ -1081,12 +1103,12 @@ pub struct HumanBody {
         description = "Total torque the knee needs for the motion: M(q) a + C(q, w) + G(q) + damping*w (generalized force of knee.q)"
     )]
     pub knee_tau: f64,
-    /// Torque supplied by the actuators at the knee: knee.tau_in + linear actuator force x moment arm [N.m].
+    /// Torque supplied by the actuators at the knee: knee.tau_in + knee.tau_in2 + linear actuator force x moment arm [N.m].
     #[var(
         name = "knee.tau_act",
         causality = "output",
         unit = "N.m",
-        description = "Torque supplied by the actuators at the knee: knee.tau_in + linear actuator force x moment arm"
+        description = "Torque supplied by the actuators at the knee: knee.tau_in + knee.tau_in2 + linear actuator force x moment arm"
     )]
     pub knee_tau_act: f64,
     /// Muscle torque the wearer still supplies at the knee: tau - tau_act (0 when free) [N.m].
@@ -1204,6 +1226,15 @@ pub struct HumanBody {
         description = "Torque of a rotary actuator at the hip (positive: flexion (trunk forward))"
     )]
     pub hip_tau_in: f64,
+    /// Torque of a second rotary actuator at the hip (the other side's unit), added to hip.tau_in [N.m].
+    #[var(
+        name = "hip.tau_in2",
+        causality = "input",
+        unit = "N.m",
+        start = 0.0,
+        description = "Torque of a second rotary actuator at the hip (e.g. the other leg's unit), added to hip.tau_in"
+    )]
+    pub hip_tau_in2: f64,
     /// Angle of the hip when hip.law = Input [rad].
     #[var(
         name = "hip.q_in",
@@ -1236,6 +1267,7 @@ pub struct HumanBody {
     #[var(
         name = "hip.q",
         causality = "output",
+        depends = "hip.q_free hip.q_in",
         unit = "rad",
         display_unit = "deg",
         description = "Angle of the hip (positive: flexion (trunk forward))"
@@ -1245,6 +1277,7 @@ pub struct HumanBody {
     #[var(
         name = "hip.w",
         causality = "output",
+        depends = "hip.w_free hip.w_in",
         unit = "rad/s",
         description = "Angular speed of the hip"
     )]
@@ -1265,12 +1298,12 @@ pub struct HumanBody {
         description = "Total torque the hip needs for the motion: M(q) a + C(q, w) + G(q) + damping*w (generalized force of hip.q)"
     )]
     pub hip_tau: f64,
-    /// Torque supplied by the actuators at the hip: hip.tau_in + linear actuator force x moment arm [N.m].
+    /// Torque supplied by the actuators at the hip: hip.tau_in + hip.tau_in2 + linear actuator force x moment arm [N.m].
     #[var(
         name = "hip.tau_act",
         causality = "output",
         unit = "N.m",
-        description = "Torque supplied by the actuators at the hip: hip.tau_in + linear actuator force x moment arm"
+        description = "Torque supplied by the actuators at the hip: hip.tau_in + hip.tau_in2 + linear actuator force x moment arm"
     )]
     pub hip_tau_act: f64,
     /// Muscle torque the wearer still supplies at the hip: tau - tau_act (0 when free) [N.m].
@@ -1659,7 +1692,7 @@ impl HumanBody {
                 t_hold: self.ankle_t_hold,
                 t_return: self.ankle_t_return,
                 damping: self.ankle_damping,
-                tau_in: self.ankle_tau_in,
+                tau_in: self.ankle_tau_in + self.ankle_tau_in2,
                 input: [self.ankle_q_in, self.ankle_w_in, self.ankle_a_in],
                 state: [self.ankle_q_free, self.ankle_w_free],
             },
@@ -1673,7 +1706,7 @@ impl HumanBody {
                 t_hold: self.knee_t_hold,
                 t_return: self.knee_t_return,
                 damping: self.knee_damping,
-                tau_in: self.knee_tau_in,
+                tau_in: self.knee_tau_in + self.knee_tau_in2,
                 input: [self.knee_q_in, self.knee_w_in, self.knee_a_in],
                 state: [self.knee_q_free, self.knee_w_free],
             },
@@ -1687,7 +1720,7 @@ impl HumanBody {
                 t_hold: self.hip_t_hold,
                 t_return: self.hip_t_return,
                 damping: self.hip_damping,
-                tau_in: self.hip_tau_in,
+                tau_in: self.hip_tau_in + self.hip_tau_in2,
                 input: [self.hip_q_in, self.hip_w_in, self.hip_a_in],
                 state: [self.hip_q_free, self.hip_w_free],
             },
