@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMotor" guid="{0c0ca529-364c-09f3-cbd7-e76bf98aa373}" description="Actuation unit of seed 004: two proportional pressure valves (0-10 V -&gt; 0-6 bar, first- or second-order pressure response, zero-point suppression, optional hysteresis) feeding a reversible vane air motor (linear torque-speed line scaled by catalogue pressure correction factors, air consumption, rotor inertia), driving the output shaft through a harmonic drive (ratio, forward/back-driven efficiency, three-segment stiffness with damping). Force-element causality: inputs valve voltages and output-shaft angle and speed; output shaft torque." generationTool="exosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMotor" guid="{3c41a746-0f4b-3253-0b33-f516cfe6bc93}" description="Actuation unit of seed 004: two proportional pressure valves (0-10 V -&gt; 0-6 bar, first- or second-order pressure response, zero-point suppression, optional hysteresis) feeding a reversible vane air motor (linear torque-speed line scaled by catalogue pressure correction factors, air consumption, rotor inertia), driving the output shaft through a harmonic drive (ratio, forward/back-driven efficiency, three-segment stiffness with damping). Force-element causality: inputs valve voltages and output-shaft angle and speed; output shaft torque." generationTool="exosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PneumaticMotor" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <CoSimulation modelIdentifier="PneumaticMotor" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
@@ -20,6 +20,9 @@
     </Unit>
     <Unit name="N.m/rad">
       <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m/s">
+      <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
@@ -207,177 +210,193 @@
       <Real unit="1/s" start="0" min="0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="p_A_start" valueReference="30" description="Initial pressure at port A" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="bar" start="0"/>
+    <ScalarVariable name="f_sensor" valueReference="30" description="Bandwidth of the torque feedback tau_FB (first-order sensor and filter; assumed: 20 Hz keeps a torque loop below the 92 Hz flexspline mode)" causality="parameter" variability="fixed">
+      <Real unit="Hz" start="20" min="0.001"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="p_B_start" valueReference="31" description="Initial pressure at port B" causality="parameter" variability="fixed">
+    <ScalarVariable name="p_A_start" valueReference="31" description="Initial pressure at port A" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="bar" start="0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="phi_start" valueReference="32" description="Initial flexspline twist; the rotor starts at s N (theta_out + phi_start)" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="p_B_start" valueReference="32" description="Initial pressure at port B" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="bar" start="0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="u_A" valueReference="33" description="Voltage of valve A (port A: drives the motor forward)" causality="input" variability="continuous">
-      <Real unit="V" start="0" min="0" max="10"/>
+    <ScalarVariable name="phi_start" valueReference="33" description="Initial flexspline twist; the rotor starts at s N (theta_out + phi_start)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="u_B" valueReference="34" description="Voltage of valve B (port B: drives the motor backward; both pressurised: holds)" causality="input" variability="continuous">
+    <ScalarVariable name="u_A" valueReference="34" description="Voltage of valve A (port A: drives the motor forward)" causality="input" variability="continuous">
       <Real unit="V" start="0" min="0" max="10"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="theta_out" valueReference="35" description="Output-shaft angle from the body (sets the initial twist; used further only with k_correction)" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="u_B" valueReference="35" description="Voltage of valve B (port B: drives the motor backward; both pressurised: holds)" causality="input" variability="continuous">
+      <Real unit="V" start="0" min="0" max="10"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="omega_out" valueReference="36" description="Output-shaft speed from the body (must be der(theta_out))" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" start="0"/>
+    <ScalarVariable name="theta_out" valueReference="36" description="Output-shaft angle from the body (sets the initial twist; used further only with k_correction)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="p_A" valueReference="37" description="Pressure at motor port A (valve A output, gauge)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar" nominal="100000"/>
+    <ScalarVariable name="omega_out" valueReference="37" description="Output-shaft speed from the body (must be der(theta_out))" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="p_B" valueReference="38" description="Pressure at motor port B (valve B output, gauge)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="p_A" valueReference="38" description="Pressure at motor port A (valve A output, gauge)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar" nominal="100000"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="r_A" valueReference="39" description="Rate of p_A (second-order valve)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa/s" nominal="1000000"/>
+    <ScalarVariable name="p_B" valueReference="39" description="Pressure at motor port B (valve B output, gauge)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar" nominal="100000"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="r_B" valueReference="40" description="Rate of p_B (second-order valve)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_A" valueReference="40" description="Rate of p_A (second-order valve)" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa/s" nominal="1000000"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="uh_A" valueReference="41" description="Voltage after the hysteresis play of valve A" causality="local" variability="continuous" initial="calculated">
-      <Real unit="V" nominal="1"/>
+    <ScalarVariable name="r_B" valueReference="41" description="Rate of p_B (second-order valve)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" nominal="1000000"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="uh_B" valueReference="42" description="Voltage after the hysteresis play of valve B" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="uh_A" valueReference="42" description="Voltage after the hysteresis play of valve A" causality="local" variability="continuous" initial="calculated">
       <Real unit="V" nominal="1"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="theta_m" valueReference="43" description="Rotor (wave generator) angle" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad" nominal="100"/>
+    <ScalarVariable name="uh_B" valueReference="43" description="Voltage after the hysteresis play of valve B" causality="local" variability="continuous" initial="calculated">
+      <Real unit="V" nominal="1"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="omega_m" valueReference="44" description="Motor (rotor) speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm" nominal="100"/>
+    <ScalarVariable name="theta_m" valueReference="44" description="Rotor (wave generator) angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="100"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="phi" valueReference="45" description="Flexspline twist s theta_m/N - theta_out, output side" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" nominal="0.001"/>
+    <ScalarVariable name="omega_m" valueReference="45" description="Motor (rotor) speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" nominal="100"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="tau" valueReference="46" description="Torque on the output shaft, positive along theta_out: K(phi) + c der(phi)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="phi" valueReference="46" description="Flexspline twist s theta_m/N - theta_out, output side" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="tau_m" valueReference="47" description="Air-motor torque on the rotor (torque-speed line at p_A minus at p_B)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="tau_FB" valueReference="47" description="Torque feedback: tau through the first-order torque sensor of bandwidth f_sensor (starts at tau)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="10"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="Q_air" valueReference="48" description="Air consumption of both ports, free air (NL/min at atmospheric pressure)" causality="output" variability="continuous">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="tau" valueReference="48" description="Torque on the output shaft, positive along theta_out: K(phi) + c der(phi)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="P_mech" valueReference="49" description="Mechanical power delivered to the output shaft, tau omega_out" causality="output" variability="continuous">
-      <Real unit="W"/>
+    <ScalarVariable name="tau_m" valueReference="49" description="Air-motor torque on the rotor (torque-speed line at p_A minus at p_B)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="P_pn" valueReference="50" description="Pneumatic power in: isothermal power of the consumed air, p_atm Q ln(1 + p/p_atm) per port" causality="output" variability="continuous">
-      <Real unit="W"/>
+    <ScalarVariable name="Q_air" valueReference="50" description="Air consumption of both ports, free air (NL/min at atmospheric pressure)" causality="output" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="der(p_A)" valueReference="51" description="time derivative of p_A" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="38"/>
+    <ScalarVariable name="P_mech" valueReference="51" description="Mechanical power delivered to the output shaft, tau omega_out" causality="output" variability="continuous">
+      <Real unit="W"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="der(p_B)" valueReference="52" description="time derivative of p_B" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="39"/>
+    <ScalarVariable name="P_pn" valueReference="52" description="Pneumatic power in: isothermal power of the consumed air, p_atm Q ln(1 + p/p_atm) per port" causality="output" variability="continuous">
+      <Real unit="W"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="der(r_A)" valueReference="53" description="time derivative of r_A" causality="local" variability="continuous">
-      <Real unit="Pa/s2" derivative="40"/>
+    <ScalarVariable name="der(p_A)" valueReference="53" description="time derivative of p_A" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="39"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="der(r_B)" valueReference="54" description="time derivative of r_B" causality="local" variability="continuous">
-      <Real unit="Pa/s2" derivative="41"/>
+    <ScalarVariable name="der(p_B)" valueReference="54" description="time derivative of p_B" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="40"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="der(uh_A)" valueReference="55" description="time derivative of uh_A" causality="local" variability="continuous">
-      <Real unit="V/s" derivative="42"/>
+    <ScalarVariable name="der(r_A)" valueReference="55" description="time derivative of r_A" causality="local" variability="continuous">
+      <Real unit="Pa/s2" derivative="41"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="der(uh_B)" valueReference="56" description="time derivative of uh_B" causality="local" variability="continuous">
-      <Real unit="V/s" derivative="43"/>
+    <ScalarVariable name="der(r_B)" valueReference="56" description="time derivative of r_B" causality="local" variability="continuous">
+      <Real unit="Pa/s2" derivative="42"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="der(theta_m)" valueReference="57" description="time derivative of theta_m" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="44"/>
+    <ScalarVariable name="der(uh_A)" valueReference="57" description="time derivative of uh_A" causality="local" variability="continuous">
+      <Real unit="V/s" derivative="43"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="der(omega_m)" valueReference="58" description="time derivative of omega_m" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="45"/>
+    <ScalarVariable name="der(uh_B)" valueReference="58" description="time derivative of uh_B" causality="local" variability="continuous">
+      <Real unit="V/s" derivative="44"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="der(phi)" valueReference="59" description="time derivative of phi" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="46"/>
+    <ScalarVariable name="der(theta_m)" valueReference="59" description="time derivative of theta_m" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="45"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="solver.relativeTolerance" valueReference="60" description="Relative tolerance of the internal integrator (Co-Simulation only); a tighter tolerance from fmi2SetupExperiment takes precedence" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="der(omega_m)" valueReference="60" description="time derivative of omega_m" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="46"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="der(phi)" valueReference="61" description="time derivative of phi" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="47"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="der(tau_FB)" valueReference="62" description="time derivative of tau_FB" causality="local" variability="continuous">
+      <Real unit="N.m/s" derivative="48"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="solver.relativeTolerance" valueReference="63" description="Relative tolerance of the internal integrator (Co-Simulation only); a tighter tolerance from fmi2SetupExperiment takes precedence" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="1e-12" max="0.01"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="38" dependencies="38" dependenciesKind="dependent"/>
       <Unknown index="39" dependencies="39" dependenciesKind="dependent"/>
-      <Unknown index="45" dependencies="45" dependenciesKind="dependent"/>
+      <Unknown index="40" dependencies="40" dependenciesKind="dependent"/>
       <Unknown index="46" dependencies="46" dependenciesKind="dependent"/>
-      <Unknown index="47" dependencies="36 37 44 45 46" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="48" dependencies="38 39 45" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="49" dependencies="38 39 45" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="50" dependencies="36 37 44 45 46" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="51" dependencies="38 39 45" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="47" dependencies="47" dependenciesKind="dependent"/>
+      <Unknown index="48" dependencies="48" dependenciesKind="dependent"/>
+      <Unknown index="49" dependencies="37 38 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="39 40 46" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="51" dependencies="39 40 46" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="52" dependencies="37 38 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="39 40 46" dependenciesKind="dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="52" dependencies="34 38 40 42" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="53" dependencies="35 39 41 43" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="54" dependencies="34 38 40 42" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="55" dependencies="35 39 41 43" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="56" dependencies="34 42" dependenciesKind="dependent dependent"/>
-      <Unknown index="57" dependencies="35 43" dependenciesKind="dependent dependent"/>
-      <Unknown index="58" dependencies="45" dependenciesKind="dependent"/>
-      <Unknown index="59" dependencies="36 37 38 39 44 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="36 37 44 45 46" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="35 39 41 43" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="36 40 42 44" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="35 39 41 43" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="36 40 42 44" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="35 43" dependenciesKind="dependent dependent"/>
+      <Unknown index="59" dependencies="36 44" dependenciesKind="dependent dependent"/>
+      <Unknown index="60" dependencies="46" dependenciesKind="dependent"/>
+      <Unknown index="61" dependencies="37 38 39 40 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="37 38 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="37 38 45 46 47 48" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 36 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 36 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 36 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 36 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -474,7 +474,7 @@ fn energy_balance_pneumatic_work_in_is_work_out_plus_losses() {
     m.p_a_start = m.u_a * 0.6 * BAR;
     m.p_b_start = m.u_b * 0.6 * BAR;
     m.initialize(0.0).unwrap();
-    const NS: usize = 9;
+    const NS: usize = 10;
     // Augmented state: the model's states, then W_pn, W_motor, |W_motor|, W_out, L_visc, L_gear,
     // L_damp.
     let rhs = |m: &mut Pm, t: f64, s: &[f64; NS + 7]| -> ([f64; NS + 7], f64, f64) {
@@ -548,7 +548,7 @@ fn rows(m: &Pm, x: [f64; NC]) -> Vec<f64> {
     let e = m.eval(x);
     let mut r = e.der.to_vec();
     r.extend([
-        x[0], x[1], x[7], x[8], e.tau, e.tau_m, e.q_air, e.p_mech, e.p_pn,
+        x[0], x[1], x[7], x[8], x[9], e.tau, e.tau_m, e.q_air, e.p_mech, e.p_pn,
     ]);
     r
 }
@@ -561,16 +561,16 @@ fn analytic_jacobian_matches_central_differences() {
     // at least 1e-6 of the nominal): 1e-6 relative plus 1e-8 of the row's largest entry.
     let points: [[f64; NC]; 4] = [
         [
-            4.5e5, 1.2e5, 3e5, -2e5, 7.5, 2.2, 31.0, 350.0, 4.6e-4, 8.0, 2.0, 0.3, 2.0,
+            4.5e5, 1.2e5, 3e5, -2e5, 7.5, 2.2, 31.0, 350.0, 4.6e-4, 25.0, 8.0, 2.0, 0.3, 2.0,
         ],
         [
-            2.2e5, 5.5e5, -1e5, 4e4, 3.1, 9.2, -12.0, -600.0, -9.1e-4, 3.0, 9.0, -0.1, -4.0,
+            2.2e5, 5.5e5, -1e5, 4e4, 3.1, 9.2, -12.0, -600.0, -9.1e-4, -40.0, 3.0, 9.0, -0.1, -4.0,
         ],
         [
-            6.6e5, 0.5e5, 0.0, 0.0, 9.9, 0.3, 5.0, 1200.0, -1.4e-3, 9.7, 0.5, 0.0, 13.0,
+            6.6e5, 0.5e5, 0.0, 0.0, 9.9, 0.3, 5.0, 1200.0, -1.4e-3, 0.0, 9.7, 0.5, 0.0, 13.0,
         ],
         [
-            3.5e5, 3.5e5, 0.0, 0.0, 5.0, 5.0, 0.0, -200.0, 2e-4, 6.0, 6.0, 0.5, 1.0,
+            3.5e5, 3.5e5, 0.0, 0.0, 5.0, 5.0, 0.0, -200.0, 2e-4, 12.0, 6.0, 6.0, 0.5, 1.0,
         ],
     ];
     let variants = [
@@ -594,7 +594,7 @@ fn analytic_jacobian_matches_central_differences() {
         .collect();
     assert_eq!(
         names,
-        ["p_A", "p_B", "omega_m", "phi", "tau", "tau_m", "Q_air", "P_mech", "P_pn"],
+        ["p_A", "p_B", "omega_m", "phi", "tau_FB", "tau", "tau_m", "Q_air", "P_mech", "P_pn"],
         "the output rows of `rows`"
     );
     let state_names: Vec<&str> = Pm::STATE_VRS
@@ -603,17 +603,17 @@ fn analytic_jacobian_matches_central_differences() {
         .collect();
     assert_eq!(
         state_names,
-        ["p_A", "p_B", "r_A", "r_B", "uh_A", "uh_B", "theta_m", "omega_m", "phi"]
+        ["p_A", "p_B", "r_A", "r_B", "uh_A", "uh_B", "theta_m", "omega_m", "phi", "tau_FB"]
     );
     let nominal = [
-        1e5, 1e5, 1e6, 1e6, 1.0, 1.0, 100.0, 100.0, 1e-3, 1.0, 1.0, 1.0, 1.0,
+        1e5, 1e5, 1e6, 1e6, 1.0, 1.0, 100.0, 100.0, 1e-3, 10.0, 1.0, 1.0, 1.0, 1.0,
     ];
     for base in &variants {
         for x in points {
             let mut m = base.clone();
-            m.set_states(&x[..9]);
-            (m.u_a, m.u_b, m.theta_out, m.omega_out) = (x[9], x[10], x[11], x[12]);
-            let mut an = exosim::model::Jacobian::zeros(18, NC);
+            m.set_states(&x[..10]);
+            (m.u_a, m.u_b, m.theta_out, m.omega_out) = (x[10], x[11], x[12], x[13]);
+            let mut an = exosim::model::Jacobian::zeros(20, NC);
             assert!(m.jacobian(0.0, &mut an));
             for c in 0..NC {
                 let h = 1e-6 * x[c].abs().max(nominal[c]);
@@ -621,7 +621,7 @@ fn analytic_jacobian_matches_central_differences() {
                 up[c] += h;
                 down[c] -= h;
                 let (fu, fd) = (rows(&m, up), rows(&m, down));
-                for r in 0..18 {
+                for r in 0..20 {
                     let num = (fu[r] - fd[r]) / (2.0 * h);
                     let scale = (0..NC).map(|k| an.get(r, k).abs()).fold(0.0, f64::max);
                     let a = an.get(r, c);

@@ -171,6 +171,11 @@ pub const UNITS: &[Unit] = &[
         display: &[],
     },
     Unit {
+        name: "N.m/s",
+        base: [1, 2, -3, 0, 0, 0, 0, 0],
+        display: &[],
+    },
+    Unit {
         name: "kg.m2",
         base: [1, 2, 0, 0, 0, 0, 0, 0],
         display: &[],

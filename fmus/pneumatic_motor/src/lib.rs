@@ -108,7 +108,7 @@ pub fn twist_torque(phi: f64, t: [f64; 5], smoothing: f64) -> (f64, f64) {
 }
 
 /// Number of Jacobian columns: 9 states and 4 inputs.
-pub const NC: usize = 13;
+pub const NC: usize = 14;
 
 /// The arithmetic the equations are written in: `f64` to evaluate, [`Dual`] to differentiate.
 pub trait Scalar:
@@ -582,6 +582,16 @@ pub struct PneumaticMotor {
         description = "Rate pulling the twist toward s theta_m/N - theta_out (0 = off: twist from the speeds, as held inputs need)"
     )]
     pub k_correction: f64,
+    /// Bandwidth of the output-torque sensor [Hz].
+    #[var(
+        name = "f_sensor",
+        causality = "parameter",
+        unit = "Hz",
+        start = 20.0,
+        min = 1e-3,
+        description = "Bandwidth of the torque feedback tau_FB (first-order sensor and filter; assumed: 20 Hz keeps a torque loop below the 92 Hz flexspline mode)"
+    )]
+    pub f_sensor: f64,
     // ---- start values ----
     /// Initial pressure of port A [Pa, gauge].
     #[var(
@@ -759,6 +769,18 @@ pub struct PneumaticMotor {
         description = "Flexspline twist s theta_m/N - theta_out, output side"
     )]
     pub phi: f64,
+    /// Torque-sensor signal [N m] (state).
+    #[var(
+        name = "tau_FB",
+        causality = "output",
+        state,
+        unit = "N.m",
+        nominal = 10.0,
+        initial = "calculated",
+        depends = "tau_FB",
+        description = "Torque feedback: tau through the first-order torque sensor of bandwidth f_sensor (starts at tau)"
+    )]
+    pub tau_fb: f64,
     /// Output torque [N m].
     #[var(
         name = "tau",
@@ -817,16 +839,17 @@ const H_B: usize = 5;
 const TH: usize = 6;
 const W: usize = 7;
 const PHI: usize = 8;
-const U_A: usize = 9;
-const U_B: usize = 10;
-const TH_O: usize = 11;
-const W_O: usize = 12;
+const FB: usize = 9;
+const U_A: usize = 10;
+const U_B: usize = 11;
+const TH_O: usize = 12;
+const W_O: usize = 13;
 
 /// Everything one evaluation computes.
 #[derive(Clone, Copy, Debug)]
 pub struct Eval<S> {
     /// Time derivatives of the states, in state order.
-    pub der: [S; 9],
+    pub der: [S; 10],
     /// Output torque [N m].
     pub tau: S,
     /// Motor torque [N m].
@@ -948,8 +971,9 @@ impl PneumaticMotor {
         let e = g * (1.0 / self.eta_forward - self.eta_back) + self.eta_back;
         let t_load = tau * e * s_n;
         let dw = (tau_m - w * self.b_rotor - t_load) / self.j_rotor;
+        let dfb = (tau - x[FB]) * (2.0 * std::f64::consts::PI * self.f_sensor);
         Eval {
-            der: [dp_a, dp_b, dr_a, dr_b, dh_a, dh_b, w, dw, dphi],
+            der: [dp_a, dp_b, dr_a, dr_b, dh_a, dh_b, w, dw, dphi, dfb],
             tau,
             tau_m,
             q_air: q_a + q_b,
@@ -972,6 +996,7 @@ impl PneumaticMotor {
             self.theta_m,
             self.omega_m,
             self.phi,
+            self.tau_fb,
             self.u_a,
             self.u_b,
             self.theta_out,
@@ -1006,6 +1031,7 @@ impl Model for PneumaticMotor {
             "tau = K(phi) + c_twist der(phi); K: slopes K1, K2, K3 with breakpoints T1, T2, kinks rounded",
             "T_load = s tau/N (g/eta_forward + (1 - g) eta_back), g = smoothstep over tau w_g in [-P_eps, 0]",
             "der(theta_m) = w_m; J_rotor der(w_m) = T_m - b_rotor w_m - T_load; P_mech = tau omega_out",
+            "der(tau_FB) = 2 pi f_sensor (tau - tau_FB), tau_FB = tau at the start",
         ],
         default_experiment: (0.0, 1.0, 1e-3),
     };
@@ -1057,6 +1083,8 @@ impl Model for PneumaticMotor {
         self.phi = self.phi_start;
         self.theta_m = n * (self.theta_out + self.phi_start);
         self.omega_m = n * self.omega_out;
+        self.tau_fb = 0.0;
+        self.tau_fb = self.evaluate().tau;
         Ok(())
     }
 
@@ -1084,6 +1112,7 @@ impl Model for PneumaticMotor {
                 Self::VR_P_B => unit(P_B),
                 Self::VR_OMEGA_M => unit(W),
                 Self::VR_PHI => unit(PHI),
+                Self::VR_TAU_FB => unit(FB),
                 Self::VR_TAU => e.tau.g,
                 Self::VR_TAU_M => e.tau_m.g,
                 Self::VR_Q_AIR => e.q_air.g,
