@@ -502,6 +502,25 @@ pub fn plot(recorder: &Recorder, names: &[String], path: &Path, title: &str) -> 
     } else {
         names.to_vec()
     };
+    let shared = names.len() <= 3 && names.iter().all(|n| unit_of(n) == unit_of(&names[0]));
+    let panels: Vec<Vec<String>> = if shared {
+        vec![names]
+    } else {
+        names.into_iter().map(|n| vec![n]).collect()
+    };
+    plot_panels(recorder, &panels, path, title)
+}
+
+/// Plots recorded variables in the given panels (one inner list per panel, drawn with a legend
+/// when it holds more than one variable), stacked over the common time axis; otherwise as
+/// [`plot`].
+pub fn plot_panels(
+    recorder: &Recorder,
+    panels: &[Vec<String>],
+    path: &Path,
+    title: &str,
+) -> Result<(), String> {
+    let names: Vec<String> = panels.iter().flatten().cloned().collect();
     if names.is_empty() {
         return Err(format!("plot {}: no variables to plot", path.display()));
     }
@@ -516,12 +535,12 @@ pub fn plot(recorder: &Recorder, names: &[String], path: &Path, title: &str) -> 
         })?;
         columns.push(column);
     }
-    let shared = names.len() <= 3 && names.iter().all(|n| unit_of(n) == unit_of(&names[0]));
-    let groups: Vec<Vec<usize>> = if shared {
-        vec![(0..names.len()).collect()]
-    } else {
-        (0..names.len()).map(|i| vec![i]).collect()
-    };
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    let mut next = 0;
+    for panel in panels.iter().filter(|p| !p.is_empty()) {
+        groups.push((next..next + panel.len()).collect());
+        next += panel.len();
+    }
     ensure_font()?;
     let extension = path
         .extension()
