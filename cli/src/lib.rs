@@ -2,6 +2,8 @@
 
 #![warn(missing_docs)]
 
+pub mod demo;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -94,6 +96,51 @@ pub fn pack(specs: &[&FmuSpec], out_dir: &Path, check: bool) -> Result<Vec<PathB
             std::fs::write(&md, xml).map_err(|e| format!("cannot write {}: {e}", md.display()))?;
         }
         written.push(write_fmu(spec, &lib, out_dir)?);
+    }
+    Ok(written)
+}
+
+/// Packs every `systems/<name>.ssd` into `<out_dir>/<name>.ssp`: the file as
+/// `SystemStructure.ssd` and each FMU it names as `resources/<Model>.fmu`, taken from
+/// `out_dir` (so the FMUs must be packed first). Returns the archive paths.
+pub fn pack_systems(out_dir: &Path) -> Result<Vec<PathBuf>, String> {
+    let dir = workspace_root().join("systems");
+    let mut ssds: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .map_err(|e| format!("cannot read {}: {e}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "ssd"))
+        .collect();
+    ssds.sort();
+    let mut written = Vec::new();
+    for ssd in ssds {
+        let text = std::fs::read_to_string(&ssd)
+            .map_err(|e| format!("cannot read {}: {e}", ssd.display()))?;
+        let mut entries: Vec<String> = Vec::new();
+        for part in text.split("source=\"").skip(1) {
+            let entry = part.split('"').next().unwrap_or_default().to_string();
+            if !entries.contains(&entry) {
+                entries.push(entry);
+            }
+        }
+        let mut files = Vec::new();
+        for entry in &entries {
+            let name = entry.strip_prefix("resources/").ok_or_else(|| {
+                format!(
+                    "{}: source \"{entry}\" is not under resources/",
+                    ssd.display()
+                )
+            })?;
+            files.push(out_dir.join(name));
+        }
+        let resources: Vec<(&str, &Path)> = entries
+            .iter()
+            .map(String::as_str)
+            .zip(files.iter().map(PathBuf::as_path))
+            .collect();
+        let stem = ssd.file_stem().and_then(|s| s.to_str()).unwrap_or("system");
+        let out = out_dir.join(format!("{stem}.ssp"));
+        exosim::master::ssp::write_ssp(&text, &resources, &out).map_err(|e| e.to_string())?;
+        written.push(out);
     }
     Ok(written)
 }

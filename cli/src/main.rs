@@ -37,6 +37,22 @@ enum Cmd {
     },
     /// Simulate a system (.ssp, .ssd) or a single FMU (.fmu).
     Run(Box<RunArgs>),
+    /// Run the trunk-support exoskeleton of seed 004 and print its hip torques with and without
+    /// the exoskeleton (writes a CSV and a PNG plot).
+    Demo {
+        /// The packed system (`exosim pack` writes it).
+        #[arg(long, default_value = "dist/trunk_support.ssp")]
+        system: PathBuf,
+        /// Folder for trunk_support.csv and trunk_support.png.
+        #[arg(long, default_value = "results")]
+        out: PathBuf,
+        /// Communication step [s] (default: the system's, 1 ms).
+        #[arg(long)]
+        step: Option<f64>,
+        /// jacobi, gauss-seidel (the system's default), iterative, variable or multirate.
+        #[arg(long)]
+        algorithm: Option<String>,
+    },
     /// Print an FMU's model information and variables (like `fmpy info`).
     Info {
         /// The FMU (.fmu or extracted folder).
@@ -294,7 +310,14 @@ fn main() -> ExitCode {
                 }
                 v
             };
-            match exosim_cli::pack(&specs, &out, check) {
+            let all = models.is_empty();
+            let packed = exosim_cli::pack(&specs, &out, check).and_then(|mut paths| {
+                if all {
+                    paths.extend(exosim_cli::pack_systems(&out)?);
+                }
+                Ok(paths)
+            });
+            match packed {
                 Ok(paths) => {
                     for p in paths {
                         println!("wrote {}", p.display());
@@ -314,6 +337,46 @@ fn main() -> ExitCode {
                 ExitCode::from(code)
             }
         },
+        Cmd::Demo {
+            system,
+            out,
+            step,
+            algorithm,
+        } => {
+            let algorithm = match algorithm.as_deref().map(exosim::master::Algorithm::parse) {
+                Some(Err(e)) => {
+                    eprintln!("exosim demo: {e}");
+                    return ExitCode::from(2);
+                }
+                Some(Ok(a)) => Some(a),
+                None => None,
+            };
+            if !system.exists() {
+                eprintln!(
+                    "exosim demo: {} does not exist: run `exosim pack` (or `bash ci/main.sh`) first",
+                    system.display()
+                );
+                return ExitCode::from(2);
+            }
+            let result = exosim_cli::demo::run_trunk_support(&system, &out, |s| {
+                if let Some(h) = step {
+                    s.step_size = h;
+                }
+                if let Some(a) = algorithm {
+                    s.algorithm = a;
+                }
+            });
+            match result {
+                Ok(figures) => {
+                    print!("{}", figures.report());
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("exosim demo: {e}");
+                    ExitCode::FAILURE
+                }
+            }
+        }
         Cmd::Info { fmu } => match exosim::import::read_model_description(&fmu) {
             Ok(f) => {
                 print!("{}", f.info_text());
