@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMotor" guid="{0c0ca529-364c-09f3-cbd7-e76bf98aa373}" description="Actuation unit of seed 004: two proportional pressure valves (0-10 V -&gt; 0-6 bar, first- or second-order pressure response, zero-point suppression, optional hysteresis) feeding a reversible vane air motor (linear torque-speed line scaled by catalogue pressure correction factors, air consumption, rotor inertia), driving the output shaft through a harmonic drive (ratio, forward/back-driven efficiency, three-segment stiffness with damping). Force-element causality: inputs valve voltages and output-shaft angle and speed; output shaft torque." generationTool="exosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMotor" guid="{32d9ce64-ef6c-fa31-6d39-f66b91153e68}" description="Actuation unit of seed 004: two proportional pressure valves (0-10 V -&gt; 0-6 bar, first- or second-order pressure response, zero-point suppression, optional hysteresis) feeding a reversible vane air motor (linear torque-speed line scaled by catalogue pressure correction factors, air consumption, rotor inertia), driving the output shaft through a harmonic drive (ratio, forward/back-driven efficiency, three-segment stiffness with damping). Force-element causality: inputs valve voltages and output-shaft angle and speed; output shaft torque." generationTool="exosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PneumaticMotor" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <CoSimulation modelIdentifier="PneumaticMotor" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
@@ -99,7 +99,7 @@
       <Real unit="Pa" displayUnit="bar" start="630000" min="1000"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="correction" valueReference="3" description="Pressure correction factors: 1 = Atlas Copco table (interpolated), 2 = torque and air p/p_ref, speed 1" causality="parameter" variability="fixed">
+    <ScalarVariable name="correction" valueReference="3" description="Pressure correction factors: 1 = Atlas Copco table (interpolated; torque, speed and air proportional to p below 3 bar), 2 = torque p/p_ref, speed 1, air (p_atm + p)/(p_atm + p_ref)" causality="parameter" variability="fixed">
       <Enumeration declaredType="PressureCorrection" start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 5 -->
@@ -223,7 +223,7 @@
       <Real unit="V" start="0" min="0" max="10"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="u_B" valueReference="34" description="Voltage of valve B (port B: drives the motor backward; both pressurised: holds)" causality="input" variability="continuous">
+    <ScalarVariable name="u_B" valueReference="34" description="Voltage of valve B (port B: drives the motor backward; both ports equally pressurised: no torque at rest, only a damper when moved)" causality="input" variability="continuous">
       <Real unit="V" start="0" min="0" max="10"/>
     </ScalarVariable>
     <!-- index 36 -->
@@ -275,11 +275,11 @@
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="tau_m" valueReference="47" description="Air-motor torque on the rotor (torque-speed line at p_A minus at p_B)" causality="output" variability="continuous">
+    <ScalarVariable name="tau_m" valueReference="47" description="Air-motor torque on the rotor: torque-speed line of port A minus that of port B, each saturating beyond -1 and 2 free speeds" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="Q_air" valueReference="48" description="Air consumption of both ports, free air (NL/min at atmospheric pressure)" causality="output" variability="continuous">
+    <ScalarVariable name="Q_air" valueReference="48" description="Air consumption of both ports, free air (NL/min at atmospheric pressure): f_Q(p) Q_stall at stall up to f_Q(p) Q_free at and beyond free speed, per port" causality="output" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- index 50 -->
@@ -346,7 +346,7 @@
     <Derivatives>
       <Unknown index="52" dependencies="34 38 40 42" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="53" dependencies="35 39 41 43" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="54" dependencies="34 38 40 42" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="38 40 42" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="55" dependencies="35 39 41 43" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="56" dependencies="34 42" dependenciesKind="dependent dependent"/>
       <Unknown index="57" dependencies="35 43" dependenciesKind="dependent dependent"/>

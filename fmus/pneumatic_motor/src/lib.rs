@@ -11,8 +11,10 @@
 //!                   der(p) = r, der(r) = w^2 (p_set - p) - 2 zeta w r, w = 2 pi f_valve  (valveOrder = 2)
 //!                   hysteresis band h > 0: u replaced by a play state, der(u_h) = dz(u - u_h, h/2)/tau_hyst,
 //!                   rescaled u_eff = (u_h - h/2) 10 V/(10 V - h) so both branches meet at 0 and 10 V
-//! air motor:        T_m = T_stall [f_T(p_A) (1 - w_m/(w_free f_n(p_A))) - f_T(p_B) (1 + w_m/(w_free f_n(p_B)))]
-//!                   Q_i = f_Q(p_i) (Q_stall + (Q_free - Q_stall) max(+-w_m, 0)/(w_free f_n(p_i)))   [free air]
+//! air motor:        x_A = w_m/(w_free f_n(p_A)), x_B = -w_m/(w_free f_n(p_B))  (speed along each port's direction)
+//!                   T_m = T_stall [f_T(p_A) (1 - sat(x_A)) - f_T(p_B) (1 - sat(x_B))],
+//!                   sat(x) = clamp(x, -1, 2), rounded over +-0.05 ([`line_speed`])
+//!                   Q_i = f_Q(p_i) (Q_stall + (Q_free - Q_stall) clamp(x_i, 0, 1))   [free air]
 //!                   P_pn = p_atm sum_i Q_i ln(1 + p_i/p_atm)   (isothermal power of the consumed air)
 //! harmonic drive:   w_g = s w_m/N (s = -1 with reverseDirection), der(phi) = w_g - w_out + k_corr (s theta_m/N - theta_out - phi)
 //!                   tau = K(phi) + c der(phi)  (three-segment stiffness, kinks smoothed)
@@ -41,11 +43,16 @@ pub const U_FS: f64 = 10.0;
 /// 7 bar 1.13/1.01/1.09/1.11, 6 bar 0.94/0.99/0.95/0.96, 5 bar 0.71/0.93/0.79/0.77, 4 bar
 /// 0.51/0.85/0.63/0.61, 3 bar 0.33/0.73/0.48/0.44. Added here: the reference point 6.3 bar (all
 /// factors 1 by definition) and a 0 bar row that is not catalogue data: no pressure gives no
-/// torque, power or flow; the speed factor there (0.37) continues the 3-4 bar segment and only
-/// sets the slope of a zero torque line. Between rows the factors are interpolated linearly;
-/// above 7 bar the 6.3-7 bar segment is extended, below 0 bar the 0 bar row holds.
+/// torque, power, flow and no free speed (a motor whose stall torque vanishes cannot run free, as
+/// with any friction). Between 0 and 3 bar torque, speed and air factors are thus proportional to
+/// the gauge pressure, so the shaft power (torque x speed) falls like p^2 and so does the
+/// isothermal power of the air (flow x p): P_pn >= T w holds down to 0 bar, with a margin of at
+/// least 2.4 at the defaults (tests/pneumatic_motor.rs). The line's slope T_stall f_T/(omega_free
+/// f_n) keeps its 3 bar value (0.48/0.73 of the reference slope) down to 0 bar. Between rows the
+/// factors are interpolated linearly; above 7 bar the 6.3-7 bar segment is extended, below 0 bar
+/// the 0 bar row holds.
 pub const CATALOGUE_FACTORS: [[f64; 5]; 7] = [
-    [0.0, 0.0, 0.37, 0.0, 0.0],
+    [0.0, 0.0, 0.0, 0.0, 0.0],
     [3.0, 0.33, 0.73, 0.48, 0.44],
     [4.0, 0.51, 0.85, 0.63, 0.61],
     [5.0, 0.71, 0.93, 0.79, 0.77],
@@ -263,6 +270,49 @@ fn max0<S: Scalar>(x: S) -> S {
     }
 }
 
+fn at_least<S: Scalar>(x: S, lo: f64) -> S {
+    if x.val() > lo {
+        x
+    } else {
+        S::cst(lo)
+    }
+}
+
+fn clamp01<S: Scalar>(x: S) -> S {
+    if x.val() <= 0.0 {
+        S::cst(0.0)
+    } else if x.val() >= 1.0 {
+        S::cst(1.0)
+    } else {
+        x
+    }
+}
+
+/// Lower end of the speed range `x = w/w_f(p)` over which a port's torque follows its line:
+/// driven backward faster than its free speed, the port's torque saturates at `(1 - X_BACK) = 2`
+/// stall torques.
+pub const X_BACK: f64 = -1.0;
+/// Upper end of that range: driven forward beyond twice its free speed, the port brakes with at
+/// most `(X_OVERRUN - 1) = 1` stall torque.
+pub const X_OVERRUN: f64 = 2.0;
+/// Half-width (in `x`) of the parabolic rounding at `X_BACK` and `X_OVERRUN` (C1, so the
+/// Jacobian stays continuous); the line is exact on `[X_BACK + X_ROUND, X_OVERRUN - X_ROUND]`.
+pub const X_ROUND: f64 = 0.05;
+/// Floor of the speed factor in `x = w/(omega_free f_n)`: at 0 bar the catalogue speed factor is 0
+/// (and so is the torque factor, so the port gives no torque there at any speed).
+pub const FN_MIN: f64 = 1e-9;
+
+/// The speed ratio `x` as the torque line uses it: `x` on `[X_BACK, X_OVERRUN]`, held at the ends
+/// beyond, each end rounded by a parabola over `+-X_ROUND`. A port's torque is
+/// `T_stall f_T(p) (1 - line_speed(x))`: the catalogue line from stall (`x = 0`) to free speed
+/// (`x = 1`), extended with the same slope as a brake up to `x = 2` and as a rising resistance
+/// down to `x = -1`, saturated beyond (see the README, PneumaticMotor).
+pub fn line_speed<S: Scalar>(x: S) -> S {
+    let (r1, d1) = soft_ramp(x.val() - X_BACK, X_ROUND);
+    let (r2, d2) = soft_ramp(x.val() - X_OVERRUN, X_ROUND);
+    x.chain(X_BACK + r1 - r2, d1 - d2)
+}
+
 /// The pneumatic motor model. Field docs give units; the `#[var]` declarations are the interface.
 #[derive(ModelInterface, Clone, Debug, Serialize, Deserialize)]
 pub struct PneumaticMotor {
@@ -306,7 +356,7 @@ pub struct PneumaticMotor {
         enumeration = "PressureCorrection",
         items = "Catalogue GaugeRatio",
         start = 1,
-        description = "Pressure correction factors: 1 = Atlas Copco table (interpolated), 2 = torque and air p/p_ref, speed 1"
+        description = "Pressure correction factors: 1 = Atlas Copco table (interpolated; torque, speed and air proportional to p below 3 bar), 2 = torque p/p_ref, speed 1, air (p_atm + p)/(p_atm + p_ref)"
     )]
     pub correction: i32,
     /// Free-air consumption at stall and `p_ref` [m^3/s].
@@ -633,7 +683,7 @@ pub struct PneumaticMotor {
         start = 0.0,
         min = 0.0,
         max = 10.0,
-        description = "Voltage of valve B (port B: drives the motor backward; both pressurised: holds)"
+        description = "Voltage of valve B (port B: drives the motor backward; both ports equally pressurised: no torque at rest, only a damper when moved)"
     )]
     pub u_b: f64,
     /// Output-shaft angle [rad].
@@ -774,7 +824,7 @@ pub struct PneumaticMotor {
         causality = "output",
         unit = "N.m",
         depends = "p_A p_B omega_m",
-        description = "Air-motor torque on the rotor (torque-speed line at p_A minus at p_B)"
+        description = "Air-motor torque on the rotor: torque-speed line of port A minus that of port B, each saturating beyond -1 and 2 free speeds"
     )]
     pub tau_m: f64,
     /// Free-air consumption [m^3/s].
@@ -784,7 +834,7 @@ pub struct PneumaticMotor {
         unit = "m3/s",
         display_unit = "L/min",
         depends = "p_A p_B omega_m",
-        description = "Air consumption of both ports, free air (NL/min at atmospheric pressure)"
+        description = "Air consumption of both ports, free air (NL/min at atmospheric pressure): f_Q(p) Q_stall at stall up to f_Q(p) Q_free at and beyond free speed, per port"
     )]
     pub q_air: f64,
     /// Mechanical power to the body [W].
@@ -859,10 +909,16 @@ impl PneumaticMotor {
     }
 
     /// Correction factors (torque, speed, air) at gauge pressure `p` [Pa], relative to `p_ref`.
+    /// Catalogue: the interpolated table ([`CATALOGUE_FACTORS`]). Gauge ratio: torque
+    /// `p/p_ref`, speed 1 and air `(p_atm + p)/(p_atm + p_ref)`: the free air of a flow whose
+    /// volume at the inlet does not change with pressure (the free speed does not) scales with
+    /// the absolute pressure (physics.md 2.1: the catalogue consumption is about
+    /// `p_abs/7.313 bar x f_n`). Negative gauge pressures count as 0.
     pub fn factors<S: Scalar>(&self, p: S) -> (S, S, S) {
         if self.correction == 2 {
             let r = max0(p) / self.p_ref;
-            return (r, S::cst(1.0), r);
+            let a = (max0(p) + self.p_atm) / (self.p_atm + self.p_ref);
+            return (r, S::cst(1.0), a);
         }
         let pb = p.val() / 1e5;
         let rb = self.p_ref / 1e5;
@@ -872,6 +928,45 @@ impl PneumaticMotor {
             p.chain(y / y_ref, dy / (1e5 * y_ref))
         };
         (f(TORQUE), f(SPEED), f(AIR))
+    }
+
+    /// The smallest ratio of a port's pneumatic power (isothermal power of its consumed air) to
+    /// its shaft power on the catalogue range of its line (speed 0 to free speed), over gauge
+    /// pressures in `(0, max(p_max, p_ref)]` (2000 points and the table rows), with the pressure
+    /// [Pa] and the speed [rad/s] where it occurs. With `P_pn = a (Q_stall + dQ x)` and
+    /// `T w = b x (1 - x)` (`x = w/w_f(p)`), the ratio is smallest at
+    /// `x* = Q_stall/(Q_stall + sqrt(Q_stall^2 + dQ Q_stall))` at every pressure, so the search is
+    /// over the pressure only. A ratio below 1 would be a motor delivering more than the
+    /// isothermal work of its air; [`Model::validate`] refuses it.
+    pub fn isothermal_margin(&self) -> (f64, f64, f64) {
+        let p_hi = self.p_max.max(self.p_ref);
+        let (qs, dq) = (self.q_stall, self.q_free - self.q_stall);
+        let x = if qs > 0.0 {
+            qs / (qs + (qs * qs + dq * qs).sqrt())
+        } else {
+            0.0
+        };
+        // (Q_stall + dQ x)/(x (1 - x)); with Q_stall = 0 its infimum Q_free, as x -> 0.
+        let c = if qs > 0.0 {
+            (qs + dq * x) / (x * (1.0 - x))
+        } else {
+            self.q_free
+        };
+        let rows = CATALOGUE_FACTORS.iter().map(|r| r[0] * 1e5);
+        let mut worst = (f64::INFINITY, 0.0, 0.0);
+        for p in (1..=2000)
+            .map(|k| p_hi * k as f64 / 2000.0)
+            .chain(rows)
+            .filter(|&p| p > 0.0 && p <= p_hi)
+        {
+            let (ft, fnn, fq) = self.factors(p);
+            let a = self.p_atm * fq * (p / self.p_atm).ln_1p();
+            let b = self.t_stall * self.omega_free * ft * fnn;
+            if b > 0.0 && a * c / b < worst.0 {
+                worst = (a * c / b, p, x * self.omega_free * fnn);
+            }
+        }
+        worst
     }
 
     /// Pressure derivative, rate derivative and play-state derivative of one valve.
@@ -918,17 +1013,19 @@ impl PneumaticMotor {
         let (dp_a, dr_a, dh_a) = self.valve(x[P_A], x[R_A], x[H_A], x[U_A]);
         let (dp_b, dr_b, dh_b) = self.valve(x[P_B], x[R_B], x[H_B], x[U_B]);
         let w = x[W];
-        // Air motor: the line of port A forward, of port B backward.
-        let (ft_a, fn_a, fq_a) = self.factors(x[P_A]);
-        let (ft_b, fn_b, fq_b) = self.factors(x[P_B]);
-        let wf_a = fn_a * self.omega_free;
-        let wf_b = fn_b * self.omega_free;
-        let t_a = ft_a * (one - w / wf_a) * self.t_stall;
-        let t_b = ft_b * (one + w / wf_b) * self.t_stall;
-        let tau_m = t_a - t_b;
+        // Air motor: port A drives forward, port B backward, each on its line in its own
+        // direction, x = speed along that direction over the port's free speed.
         let dq = self.q_free - self.q_stall;
-        let q_a = fq_a * (one * self.q_stall + max0(w) / wf_a * dq);
-        let q_b = fq_b * (one * self.q_stall + max0(-w) / wf_b * dq);
+        let port = |p: S, w_dir: S| -> (S, S) {
+            let (ft, fnn, fq) = self.factors(p);
+            let x = w_dir / (at_least(fnn, FN_MIN) * self.omega_free);
+            let t = ft * (one - line_speed(x)) * self.t_stall;
+            let q = fq * (one * self.q_stall + clamp01(x) * dq);
+            (t, q)
+        };
+        let (t_a, q_a) = port(x[P_A], w);
+        let (t_b, q_b) = port(x[P_B], -w);
+        let tau_m = t_a - t_b;
         let ln1p = |p: S| {
             let z = max0(p) / self.p_atm;
             let zv = z.val();
@@ -998,9 +1095,10 @@ impl Model for PneumaticMotor {
             "p_set = p_max clamp(u/10 V, 0, 1), 0 below u_zero; with hysteresis > 0, u is replaced by the play state u_h",
             "der(u_h) = dz(u - u_h, hysteresis/2)/tau_hyst (dead zone)",
             "valveOrder 1: der(p) = (p_set - p)/tau_valve; 2: der(p) = r, der(r) = w^2 (p_set - p) - 2 zeta w r, w = 2 pi f_valve",
-            "T_m = T_stall [f_T(p_A) (1 - w_m/(omega_free f_n(p_A))) - f_T(p_B) (1 + w_m/(omega_free f_n(p_B)))]",
-            "f_T, f_n, f_Q: Atlas Copco factors vs 6.3 bar (interpolated, renormalised to p_ref), or f_T = f_Q = p/p_ref, f_n = 1",
-            "Q_air = sum_i f_Q(p_i) (Q_stall + (Q_free - Q_stall) max(+-w_m, 0)/(omega_free f_n(p_i))) (free air)",
+            "x_A = w_m/(omega_free f_n(p_A)), x_B = -w_m/(omega_free f_n(p_B)): speed along each port's driving direction over its free speed",
+            "T_m = T_stall [f_T(p_A) (1 - sat(x_A)) - f_T(p_B) (1 - sat(x_B))], sat(x) = clamp(x, -1, 2) rounded over +-0.05",
+            "f_T, f_n, f_Q: Atlas Copco factors vs 6.3 bar (interpolated, renormalised to p_ref; 0 at 0 bar), or f_T = p/p_ref, f_n = 1, f_Q = (p_atm + p)/(p_atm + p_ref)",
+            "Q_air = sum_i f_Q(p_i) (Q_stall + (Q_free - Q_stall) clamp(x_i, 0, 1)) (free air)",
             "P_pn = p_atm sum_i Q_i ln(1 + p_i/p_atm)",
             "w_g = s w_m/N; der(phi) = w_g - omega_out + k_correction (s theta_m/N - theta_out - phi)",
             "tau = K(phi) + c_twist der(phi); K: slopes K1, K2, K3 with breakpoints T1, T2, kinks rounded",
@@ -1041,6 +1139,21 @@ impl Model for PneumaticMotor {
             return Err(format!(
                 "Q_stall = {} m3/s must not exceed Q_free = {} m3/s",
                 self.q_stall, self.q_free
+            ));
+        }
+        let (ratio, p, w) = self.isothermal_margin();
+        if ratio < 1.0 {
+            return Err(format!(
+                "T_stall = {} N.m and omega_free = {} rad/s with Q_stall = {} m3/s and Q_free = {} m3/s: \
+                 at {:.4} bar and {:.4} rad/s the shaft power would be {:.4} times the isothermal power of \
+                 the consumed air (it must not exceed 1: raise Q_stall or Q_free, or lower T_stall or omega_free)",
+                self.t_stall,
+                self.omega_free,
+                self.q_stall,
+                self.q_free,
+                p / 1e5,
+                w,
+                1.0 / ratio
             ));
         }
         Ok(())
