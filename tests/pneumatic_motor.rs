@@ -16,15 +16,54 @@ const ETA_B: f64 = 0.7;
 const T_STALL: f64 = 0.764;
 const W_FREE: f64 = 1047.1975511965977;
 
+const Q_STALL: f64 = 1.5e-3;
+const Q_FREE: f64 = 4.5e-3;
+const P_ATM: f64 = 101325.0;
+
 /// The Atlas Copco correction factors of physics.md 2.1 relative to 6.3 bar, written out again
-/// here: pressure [bar], speed, torque.
-const TABLE: [(f64, f64, f64); 5] = [
-    (7.0, 1.01, 1.09),
-    (6.0, 0.99, 0.95),
-    (5.0, 0.93, 0.79),
-    (4.0, 0.85, 0.63),
-    (3.0, 0.73, 0.48),
+/// here: pressure [bar], speed, torque, air consumption.
+const TABLE: [(f64, f64, f64, f64); 5] = [
+    (7.0, 1.01, 1.09, 1.11),
+    (6.0, 0.99, 0.95, 0.96),
+    (5.0, 0.93, 0.79, 0.77),
+    (4.0, 0.85, 0.63, 0.61),
+    (3.0, 0.73, 0.48, 0.44),
 ];
+
+/// The model's stated factor law (README, PneumaticMotor; the oracle of the sweeps): the rows of
+/// `TABLE`, the reference row 6.3 bar (all 1) and the documented 0 bar row (all 0), interpolated
+/// linearly, the 6.3-7 bar segment extended above 7 bar. Returns (speed, torque, air).
+fn law(p_bar: f64) -> (f64, f64, f64) {
+    let mut rows = vec![(0.0, 0.0, 0.0, 0.0), (6.3, 1.0, 1.0, 1.0)];
+    rows.extend(TABLE);
+    rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let i = (1..rows.len())
+        .find(|&i| p_bar <= rows[i].0)
+        .unwrap_or(rows.len() - 1);
+    let (a, b) = (rows[i - 1], rows[i]);
+    let s = (p_bar - a.0) / (b.0 - a.0);
+    (
+        a.1 + s * (b.1 - a.1),
+        a.2 + s * (b.2 - a.2),
+        a.3 + s * (b.3 - a.3),
+    )
+}
+
+/// Free-air flow of one port [m^3/s] by the stated law: f_Q (Q_stall + (Q_free - Q_stall)
+/// clamp(x, 0, 1)), x the speed along the port's direction over its free speed; `correction` 1
+/// (catalogue, `law`) or 2 (gauge ratio: f_Q = (p_atm + p)/(p_atm + 6.3 bar), f_n = 1).
+fn port_flow(correction: i32, p: f64, w_dir: f64) -> f64 {
+    let (f_n, _, f_q) = if correction == 2 {
+        (1.0, 0.0, (P_ATM + p) / (P_ATM + 6.3 * BAR))
+    } else {
+        law(p / BAR)
+    };
+    if f_q == 0.0 {
+        return 0.0;
+    }
+    let x = (w_dir / (W_FREE * f_n)).clamp(0.0, 1.0);
+    f_q * (Q_STALL + (Q_FREE - Q_STALL) * x)
+}
 
 fn rel(actual: f64, expected: f64, tol: f64, what: &str) {
     let e = (actual - expected).abs() / expected.abs();
@@ -36,13 +75,18 @@ fn rel(actual: f64, expected: f64, tol: f64, what: &str) {
 
 /// A CS instance after initialization with `params`, port A held at `p` [Pa] by valve A.
 fn at_pressure(p: f64, params: &[(&str, f64)]) -> Fmu<Pm> {
+    at_pressure_ints(p, params, &[])
+}
+
+/// `at_pressure` with Integer parameters too.
+fn at_pressure_ints(p: f64, params: &[(&str, f64)], ints: &[(&str, i32)]) -> Fmu<Pm> {
     let mut all = vec![
         ("p_max", 7.0 * BAR),
         ("u_A", 10.0 * p / (7.0 * BAR)),
         ("p_A_start", p),
     ];
     all.extend_from_slice(params);
-    Fmu::<Pm>::initialized(true, &all, &[])
+    Fmu::<Pm>::initialized(true, &all, ints)
 }
 
 /// Runs with the output shaft at constant speed `w_out` (theta_out following it) for `t_end`
@@ -63,9 +107,14 @@ fn steady(f: &Fmu<Pm>, w_out: f64, t_end: f64) -> f64 {
 /// at half the reference free speed: the steady torque is linear in the speed, so the line
 /// through the two points crosses zero at the free speed.
 fn stall_and_free_speed(p: f64) -> (f64, f64) {
-    let stall = steady(&at_pressure(p, &[]), 0.0, 0.5);
+    stall_and_free_speed_ints(p, &[])
+}
+
+/// `stall_and_free_speed` with Integer parameters (`correction`).
+fn stall_and_free_speed_ints(p: f64, ints: &[(&str, i32)]) -> (f64, f64) {
+    let stall = steady(&at_pressure_ints(p, &[], ints), 0.0, 0.5);
     let w2 = 0.5 * W_FREE / N;
-    let t2 = steady(&at_pressure(p, &[]), w2, 0.5);
+    let t2 = steady(&at_pressure_ints(p, &[], ints), w2, 0.5);
     (stall, N * w2 * stall / (stall - t2))
 }
 
@@ -80,7 +129,7 @@ fn correction_factors_reproduce_the_catalogue_table() {
         "output stall torque at 6.3 bar",
     );
     rel(free_ref, W_FREE, 1e-6, "free speed at 6.3 bar");
-    for (p_bar, f_n, f_t) in TABLE {
+    for (p_bar, f_n, f_t, _) in TABLE {
         let (stall, free) = stall_and_free_speed(p_bar * BAR);
         println!(
             "{p_bar} bar: torque factor {:.4} (table {f_t}), speed factor {:.4} (table {f_n})",
@@ -100,25 +149,189 @@ fn correction_factors_reproduce_the_catalogue_table() {
             &format!("speed factor at {p_bar} bar"),
         );
     }
-    // The gauge-ratio option: torque p/p_ref, free speed unchanged (1e-6).
-    let ratio = |p: f64| {
-        let f = Fmu::<Pm>::initialized(
-            true,
-            &[
-                ("p_max", 7.0 * BAR),
-                ("u_A", 10.0 * p / (7.0 * BAR)),
-                ("p_A_start", p),
-            ],
-            &[("correction", 2)],
+    // The gauge-ratio option: torque p/p_ref and free speed unchanged (speed factor 1) at 0.5,
+    // 3.15, 5 and 7 bar (1e-6).
+    for p_bar in [0.5, 3.15, 5.0, 7.0] {
+        let (stall, free) = stall_and_free_speed_ints(p_bar * BAR, &[("correction", 2)]);
+        println!(
+            "gauge ratio, {p_bar} bar: torque factor {:.6}, speed factor {:.6}",
+            stall / stall_ref,
+            free / free_ref
         );
-        steady(&f, 0.0, 0.5)
-    };
+        rel(
+            stall / stall_ref,
+            p_bar / 6.3,
+            1e-6,
+            &format!("gauge-ratio torque factor at {p_bar} bar"),
+        );
+        rel(
+            free / free_ref,
+            1.0,
+            1e-6,
+            &format!("gauge-ratio speed factor at {p_bar} bar"),
+        );
+    }
+}
+
+#[test]
+fn air_consumption_follows_the_stated_law() {
+    // Steady Q_air at stall and at 50 % of the port's free speed (the speed from the table, so
+    // x = 0.5) at 3, 4, 5, 6, 6.3, 7 bar: f_Q (Q_stall + (Q_free - Q_stall) x) with f_Q the
+    // table's air factor (1e-6 relative; at 6.3 bar Q_stall = 90 and 0.5 (90 + 270) = 180 NL/min).
+    // Beyond the free speed it stays at f_Q Q_free (x = 1.5). The vented port B adds f_Q(0) Q_stall:
+    // 0 with the catalogue. The gauge-ratio option: f_Q = (p_atm + p)/(p_atm + p_ref) with speed
+    // factor 1 (1e-6), which leaves p_atm/(p_atm + p_ref) Q_stall = 12.5 NL/min at a vented port
+    // (its air carries no power: P_pn = 0 with both ports vented, exactly).
+    let mut rows: Vec<(f64, f64, f64)> = TABLE.iter().map(|r| (r.0, r.1, r.3)).collect();
+    rows.push((6.3, 1.0, 1.0));
+    for (p_bar, f_n, f_q) in rows {
+        for x in [0.0, 0.5, 1.5] {
+            let f = at_pressure(p_bar * BAR, &[]);
+            steady(&f, x * W_FREE * f_n / N, 0.5);
+            let q = f.get("Q_air");
+            let expected = f_q * (Q_STALL + (Q_FREE - Q_STALL) * x.min(1.0));
+            println!(
+                "{p_bar} bar, x = {x}: Q_air {:.4} NL/min (law {:.4})",
+                q * 6e4,
+                expected * 6e4
+            );
+            rel(q, expected, 1e-6, &format!("Q_air at {p_bar} bar, x = {x}"));
+        }
+    }
+    for p_bar in [0.5, 3.0, 6.3] {
+        for x in [0.0, 0.5] {
+            let f = at_pressure_ints(p_bar * BAR, &[], &[("correction", 2)]);
+            steady(&f, x * W_FREE / N, 0.5);
+            let expected = (P_ATM + p_bar * BAR) / (P_ATM + 6.3 * BAR)
+                * (Q_STALL + (Q_FREE - Q_STALL) * x)
+                + P_ATM / (P_ATM + 6.3 * BAR) * Q_STALL;
+            rel(
+                f.get("Q_air"),
+                expected,
+                1e-6,
+                &format!("gauge-ratio Q_air at {p_bar} bar, x = {x}"),
+            );
+        }
+    }
+    let f = Fmu::<Pm>::initialized(true, &[], &[("correction", 2)]);
+    f.run(0.0, 1e-3, 0.1);
     rel(
-        ratio(3.15 * BAR) / stall_ref,
-        0.5,
-        1e-6,
-        "gauge-ratio torque factor at 3.15 bar",
+        f.get("Q_air"),
+        2.0 * P_ATM / (P_ATM + 6.3 * BAR) * Q_STALL,
+        1e-12,
+        "gauge ratio, both ports vented",
     );
+    assert_eq!(f.get("P_pn"), 0.0);
+}
+
+#[test]
+fn isothermal_power_of_the_air_bounds_the_shaft_power() {
+    // A motor cannot deliver more than the isothermal work of its air: P_pn >= tau_m omega_m at
+    // every gauge pressure 0.01..7 bar (0.01-0.5 bar in 14 points, then 0.6..7 in 0.1 bar) and
+    // 401 speeds from stall to the free speed of the stated law, port A driving forward and port
+    // B backward, both corrections; read from the model's outputs (an inequality, no tolerance).
+    // The sweep's end is the model's free speed: tau_m = 0 there (1e-12 N.m). Printed: the
+    // smallest ratio P_pn/(tau_m omega_m) and where. The model refuses parameters for which the
+    // ratio would fall below 1 (checked on both sides of the measured minimum, +-0.1 %).
+    let mut pressures = vec![
+        0.01, 0.02, 0.03, 0.05, 0.07, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5,
+    ];
+    pressures.extend((6..=70).map(|k| k as f64 * 0.1));
+    for correction in [1, 2] {
+        let mut worst = (f64::INFINITY, 0.0, 0.0, "");
+        for &p_bar in &pressures {
+            let w_free = if correction == 1 {
+                W_FREE * law(p_bar).0
+            } else {
+                W_FREE
+            };
+            for port in ["A", "B"] {
+                for k in 0..=400 {
+                    let w = w_free * k as f64 / 400.0;
+                    let mut m = Pm {
+                        correction,
+                        p_max: 7.0 * BAR,
+                        ..Pm::default()
+                    };
+                    if port == "A" {
+                        (m.p_a, m.omega_m) = (p_bar * BAR, w);
+                    } else {
+                        (m.p_b, m.omega_m) = (p_bar * BAR, -w);
+                    }
+                    m.calculate(0.0);
+                    let shaft = m.tau_m * m.omega_m;
+                    assert!(
+                        m.p_pn >= shaft,
+                        "correction {correction}, port {port}, {p_bar} bar, {w} rad/s: P_pn {} W < shaft {shaft} W",
+                        m.p_pn
+                    );
+                    if k == 400 {
+                        assert!(m.tau_m.abs() <= 1e-12, "free speed: tau_m {}", m.tau_m);
+                    }
+                    if shaft > 0.0 && m.p_pn / shaft < worst.0 {
+                        worst = (m.p_pn / shaft, p_bar, w, port);
+                    }
+                }
+            }
+        }
+        let (ratio, p_bar, w, port) = worst;
+        println!(
+            "correction {correction}: smallest P_pn/(tau_m omega_m) = {ratio:.4} at {p_bar} bar, \
+             {w:.2} rad/s, port {port}"
+        );
+        assert!(ratio >= 1.0);
+        if correction == 1 {
+            // The minimum lies on the 3 bar row, which the model's own check also visits.
+            for (factor, ok) in [(0.999, true), (1.001, false)] {
+                let m = Pm {
+                    t_stall: T_STALL * ratio * factor,
+                    p_max: 7.0 * BAR,
+                    ..Pm::default()
+                };
+                let r = m.validate();
+                assert_eq!(r.is_ok(), ok, "T_stall x {}: {r:?}", ratio * factor);
+                if let Err(e) = r {
+                    println!("{e}");
+                    assert!(
+                        e.contains("T_stall = ") && e.contains("must not exceed 1"),
+                        "{e}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn overrun_brakes_on_the_line_then_saturates() {
+    // Driven beyond its free speed a port brakes with the line's slope down to -T_stall f_T at
+    // twice its free speed and holds that beyond; driven backward it resists on the line up to
+    // 2 T_stall f_T at minus the free speed and holds that beyond: tau_m = T_stall f_T (1 -
+    // clamp(x, -1, 2)) (1e-6 of T_stall f_T; the rounding at the ends is +-0.05 in x, not
+    // sampled). The gear is back-driven in all cases: tau = tau_m N/eta_back (1e-6). Q_air is
+    // f_Q Q_free beyond the free speed and f_Q Q_stall backward (1e-6), and the motor's loss
+    // P_pn - tau_m omega_m is positive. At 6.3 bar and at 0.3 bar (free speed 76.4 rad/s, where a
+    // moving body overruns the motor at 0.76 rad/s of the output). 2 s to settle: where the torque
+    // saturates the line no longer damps the rotor, only c_twist does (0.5 s leaves 5e-4).
+    for p_bar in [6.3, 0.3] {
+        let (f_n, f_t, f_q) = law(p_bar);
+        let t_st = T_STALL * f_t;
+        for x in [1.25, 1.5, 1.9, 2.5, 4.0, -0.25, -0.5, -0.9, -1.5, -3.0] {
+            let f = at_pressure(p_bar * BAR, &[]);
+            let tau = steady(&f, x * W_FREE * f_n / N, 2.0);
+            let tau_m = f.get("tau_m");
+            let expected = t_st * (1.0 - x.clamp(-1.0, 2.0));
+            assert!(
+                (tau_m - expected).abs() <= 1e-6 * t_st,
+                "{p_bar} bar, x = {x}: tau_m {tau_m} vs {expected}"
+            );
+            rel(tau, tau_m * N / ETA_B, 1e-6, "back-driven torque ratio");
+            let q = if x > 0.0 { Q_FREE } else { Q_STALL } * f_q;
+            rel(f.get("Q_air"), q, 1e-6, &format!("Q_air at x = {x}"));
+            let loss = f.get("P_pn") - tau_m * f.get("omega_m");
+            assert!(loss > 0.0, "motor loss {loss} W");
+        }
+    }
 }
 
 #[test]
@@ -394,10 +607,14 @@ fn second_order_valve_and_hysteresis_band() {
 }
 
 #[test]
-fn two_chambers_reverse_and_lock() {
+fn two_chambers_reverse_and_damper() {
     // Port B alone drives backward: locked stall torque -N eta T_stall f_T(6 bar) (1e-6); so does
     // port A with reverseDirection. Both ports at 6 bar: no torque at rest, and moving the shaft
-    // meets a damper -2 T_stall f_T/(omega_free f_n) N^2 omega_out / eta_back (1e-6).
+    // meets a damper -2 T_stall f_T/(omega_free f_n) N^2 omega_out / eta_back (1e-6). The motor's
+    // torque is linear in the speed down to 0 (tau_m = -2 T_stall f_T/(omega_free f_n) omega_m at
+    // 1, 0.1 and 0.01 rad/s of the output, 1e-6): no holding torque, a steady load is not held, the
+    // shaft creeps at load/damping. (At the output, below P_eps = 1 W of back-driven power the gear
+    // blends toward eta_forward, so the output torque is checked at 1 rad/s only.)
     let stall_6 = N * ETA_F * T_STALL * 0.95;
     let f = Fmu::<Pm>::initialized(true, &[("u_B", 10.0), ("p_B_start", 6.0 * BAR)], &[]);
     rel(steady(&f, 0.0, 1.0), -stall_6, 1e-6, "port B");
@@ -430,15 +647,69 @@ fn two_chambers_reverse_and_lock() {
     ];
     let f = Fmu::<Pm>::initialized(true, &both, &[]);
     assert!(steady(&f, 0.0, 0.5).abs() <= 1e-9 * stall_6, "held at rest");
-    let f = Fmu::<Pm>::initialized(true, &both, &[]);
-    let w_out = 1.0;
-    let damper = -2.0 * T_STALL * 0.95 / (W_FREE * 0.99) * N * N * w_out / ETA_B;
-    rel(
-        steady(&f, w_out, 1.0),
-        damper,
-        1e-6,
-        "locked motor as a damper",
-    );
+    let slope = -2.0 * T_STALL * 0.95 / (W_FREE * 0.99);
+    for w_out in [1.0, 0.1, 0.01] {
+        let f = Fmu::<Pm>::initialized(true, &both, &[]);
+        let tau = steady(&f, w_out, 1.0);
+        rel(
+            f.get("tau_m"),
+            slope * N * w_out,
+            1e-6,
+            &format!("both ports pressurised: motor damper at {w_out} rad/s"),
+        );
+        if w_out == 1.0 {
+            rel(tau, slope * N * N * w_out / ETA_B, 1e-6, "output damper");
+        }
+    }
+}
+
+#[test]
+fn k_correction_pulls_the_twist_toward_the_angles() {
+    // Output shaft at rest (omega_out = 0), valve A at 6 bar so the rotor is loaded; after
+    // initialization theta_out is moved by delta = 1e-4 rad and held. The mismatch e = theta_m/N -
+    // theta_out - phi obeys de/dt = (omega_out - der(theta_out)) - k e = -k e whatever the rotor
+    // does, so with k_correction = 20/s e(t) = -delta exp(-k t) (1e-6 of delta; integrator
+    // tolerance 1e-10), and the torque settles at the stall torque again: the twist stays where the
+    // motor holds it and the rotor follows the angle. With k_correction = 0 the twist ignores the
+    // angle: e stays -delta (1e-9 of delta).
+    let delta = 1e-4;
+    for k in [20.0, 0.0] {
+        let f = Fmu::<Pm>::initialized(
+            true,
+            &[
+                ("k_correction", k),
+                ("u_A", 10.0),
+                ("p_A_start", 6.0 * BAR),
+                ("solver.relativeTolerance", 1e-10),
+            ],
+            &[],
+        );
+        f.run(0.0, 1e-3, 0.3);
+        assert_eq!(f.set("theta_out", delta), fmi2OK);
+        let mismatch = |f: &Fmu<Pm>| f.get("theta_m") / N - delta - f.get("phi");
+        rel(mismatch(&f), -delta, 1e-9, "mismatch at the start");
+        let mut t = 0.3;
+        for _ in 0..4 {
+            t = f.run(t, 1e-3, t + 0.05);
+            let expected = -delta * (-k * (t - 0.3)).exp();
+            let e = mismatch(&f);
+            println!(
+                "k_correction {k}: t - t0 = {:.2} s, e = {e:.6e} (expected {expected:.6e})",
+                t - 0.3
+            );
+            let tol = if k > 0.0 { 1e-6 } else { 1e-9 };
+            assert!(
+                (e - expected).abs() <= tol * delta,
+                "k_correction {k}, t = {t}: e {e} vs {expected}"
+            );
+        }
+        rel(
+            f.get("tau"),
+            N * ETA_F * T_STALL * 0.95,
+            1e-4,
+            "stall torque held",
+        );
+    }
 }
 
 /// Spring energy [J] stored at twist `phi`: Simpson's rule over the stiffness characteristic
@@ -454,92 +725,178 @@ fn spring_energy(m: &Pm, phi: f64) -> f64 {
     s * h / 3.0
 }
 
+/// Gear loss [W] by the stated law (README): the motor side takes T_load = tau/N (g/eta_forward +
+/// (1 - g) eta_back) from the rotor, g the smoothstep of z = clamp((tau w_g + P_eps)/P_eps, 0, 1)
+/// (forward g = 1, back-driven g = 0, P_eps = 1 W), while the output side passes tau w_g (w_g =
+/// omega_m/N, no reversal).
+fn gear_loss(tau: f64, w_m: f64) -> f64 {
+    let w_g = w_m / N;
+    let z = (tau * w_g + 1.0).clamp(0.0, 1.0);
+    let g = z * z * (3.0 - 2.0 * z);
+    tau / N * (g / ETA_F + (1.0 - g) * ETA_B) * w_m - tau * w_g
+}
+
 #[test]
 fn energy_balance_pneumatic_work_in_is_work_out_plus_losses() {
-    // Monolithic RK4 (dt = 2 us, 1.5 s) of the model with exact output-shaft motion theta_out =
-    // 0.3 sin(2 pi t) and both valves varying, so the gear runs forward and back-driven and the
-    // motor motors and brakes. Quadratures of every power; the balance
-    //   W_pn = W_out + dE_kin + dE_spring + L_motor + L_viscous + L_gear + L_damping
-    // holds to 1e-6 of the work the motor turns over (int |T_m w_m| dt); L_motor = W_pn - int T_m
-    // w_m is >= 0 at every step with the port pressures above 1 bar (the catalogue line below
-    // 3 bar is extrapolated), and the gear loss is >= -0.1 W (its switching band, P_eps = 1 W).
-    let mut m = Pm {
-        b_rotor: 2e-6,
-        ..Pm::default()
+    // Co-Simulation through the C ABI, H = 2e-5 s for 1.5 s, solver tolerance 1e-10; inputs set
+    // at each communication point and held over the step: theta_out = 0.5 sin(2 pi t), omega_out
+    // its derivative, valves u_A = 5 + 4.9 sin(3 t), u_B = 4 + 3.9 cos(5 t) (both down to 0.1 V,
+    // at the zero-point suppression), so the gear runs forward and back-driven and the ports run
+    // on their lines, overrun and pushed backward. Every power is computed here from the outputs
+    // (p_A, p_B, Q_air, tau, tau_m, omega_m, phi) and the inputs, by the trapezoid rule over each
+    // step (outputs read just after setting the inputs and at the end of the step):
+    //   pneumatic  P_pn = p_atm sum_i Q_i ln(1 + p_i/p_atm), Q_i by the stated per-port law (their
+    //              sum must equal the output Q_air, 1e-12 of Q_free; the output P_pn must equal
+    //              this, 1e-12 relative plus 1e-12 W)
+    //   motor      T_m omega_m (tau_m, omega_m);   output  tau omega_out
+    //   viscous    b_rotor omega_m^2;   damping  c_twist (omega_m/N - omega_out)^2
+    //   gear       `gear_loss` (its own definition);   stored  J omega_m^2/2 + int K(phi) dphi
+    // The isothermal power bounds the shaft power, it does not equal it: the motor's loss
+    // P_pn - T_m omega_m must be >= 0 at every sample (no tolerance), and the work the motor
+    // turns over must balance the rest,
+    //   W_motor = W_out + dE + L_visc + L_gear + L_damp   within 1e-6 of int |T_m omega_m| dt
+    // (measured -8.2e-7, -2.5e-7, -6.3e-8 at H = 4e-5, 2e-5, 1e-5 s: the trapezoid rule's error,
+    // falling like H^1.8-H^2, so the balance itself holds beyond it; integrator tolerance 1e-10),
+    // so that W_pn = W_out + dE + L_motor + L_visc + L_gear + L_damp with L_motor = W_pn - W_motor
+    // >= 0. The ways to reach those regions are counted (each must be visited).
+    let h = 2e-5;
+    let steps = 75_000;
+    let b_rotor = 2e-6;
+    let f = Fmu::<Pm>::initialized(
+        true,
+        &[
+            ("b_rotor", b_rotor),
+            ("u_A", 5.0),
+            ("u_B", 7.9),
+            ("p_A_start", 5.0 * 0.6 * BAR),
+            ("p_B_start", 7.9 * 0.6 * BAR),
+            ("solver.relativeTolerance", 1e-10),
+        ],
+        &[],
+    );
+    let m = Pm::default();
+    let (j, c) = (m.j_rotor, m.c_twist);
+    let wv = 2.0 * std::f64::consts::PI;
+    let inputs = |t: f64| {
+        [
+            5.0 + 4.9 * (3.0 * t).sin(),
+            4.0 + 3.9 * (5.0 * t).cos(),
+            0.5 * (wv * t).sin(),
+            0.5 * wv * (wv * t).cos(),
+        ]
     };
-    let w = 2.0 * std::f64::consts::PI;
-    let motion = |t: f64| (0.3 * (w * t).sin(), 0.3 * w * (w * t).cos());
-    let valves = |t: f64| (6.0 + 4.0 * (3.0 * t).sin(), 4.0 + 2.0 * (5.0 * t).cos());
-    (m.u_a, m.u_b) = valves(0.0);
-    m.p_a_start = m.u_a * 0.6 * BAR;
-    m.p_b_start = m.u_b * 0.6 * BAR;
-    m.initialize(0.0).unwrap();
-    const NS: usize = 9;
-    // Augmented state: the model's states, then W_pn, W_motor, |W_motor|, W_out, L_visc, L_gear,
-    // L_damp.
-    let rhs = |m: &mut Pm, t: f64, s: &[f64; NS + 7]| -> ([f64; NS + 7], f64, f64) {
-        (m.u_a, m.u_b) = valves(t);
-        (m.theta_out, m.omega_out) = motion(t);
-        m.set_states(&s[..NS]);
-        let e = m.evaluate();
-        let mut d = [0.0; NS + 7];
-        d[..NS].copy_from_slice(&e.der);
-        let pm = e.tau_m * m.omega_m;
-        d[NS] = e.p_pn;
-        d[NS + 1] = pm;
-        d[NS + 2] = pm.abs();
-        d[NS + 3] = e.p_mech;
-        d[NS + 4] = m.b_rotor * m.omega_m * m.omega_m;
-        d[NS + 5] = e.p_gear_loss;
-        d[NS + 6] = m.c_twist * e.der[8] * e.der[8];
-        (d, e.p_pn - pm, e.p_gear_loss)
-    };
-    let mut s = [0.0; NS + 7];
-    m.get_states(&mut s[..NS]);
-    let e0 = 0.5 * m.j_rotor * m.omega_m.powi(2) + spring_energy(&m, m.phi);
-    let dt = 2e-6;
-    let mut t = 0.0;
-    let (mut back, mut fwd) = (0usize, 0usize);
-    for _ in 0..750_000 {
-        let (k1, l_motor, l_gear) = rhs(&mut m, t, &s);
-        if m.p_a > 1.0 * BAR && m.p_b > 1.0 * BAR {
-            assert!(l_motor >= 0.0, "motor loss {l_motor} W at t = {t}");
-        }
-        assert!(l_gear >= -0.1, "gear loss {l_gear} W at t = {t}");
-        let p_g = m.evaluate().tau * m.omega_m / N;
-        if p_g < -1.0 {
-            back += 1;
-        } else if p_g > 1.0 {
-            fwd += 1;
-        }
-        let add = |a: &[f64; NS + 7], b: &[f64; NS + 7], h: f64| {
-            std::array::from_fn::<f64, { NS + 7 }, _>(|i| a[i] + h * b[i])
-        };
-        let k2 = rhs(&mut m, t + dt / 2.0, &add(&s, &k1, dt / 2.0)).0;
-        let k3 = rhs(&mut m, t + dt / 2.0, &add(&s, &k2, dt / 2.0)).0;
-        let k4 = rhs(&mut m, t + dt, &add(&s, &k3, dt)).0;
-        s = std::array::from_fn(|i| s[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
-        t += dt;
+    #[derive(Clone, Copy)]
+    struct Sample {
+        pn: f64,
+        pn_out: f64,
+        motor: f64,
+        out: f64,
+        visc: f64,
+        damp: f64,
+        gear: f64,
     }
-    m.set_states(&s[..NS]);
-    let e1 = 0.5 * m.j_rotor * m.omega_m.powi(2) + spring_energy(&m, m.phi);
-    let [w_pn, w_motor, w_abs, w_out, l_visc, l_gear, l_damp] = std::array::from_fn(|i| s[NS + i]);
+    let (mut overrun, mut brake, mut backward) = (0usize, 0usize, 0usize);
+    let (mut fwd, mut back) = (0usize, 0usize);
+    let mut sample = |w_out: f64| {
+        let (p_a, p_b, w_m, tau) = (f.get("p_A"), f.get("p_B"), f.get("omega_m"), f.get("tau"));
+        let (q_a, q_b) = (port_flow(1, p_a, w_m), port_flow(1, p_b, -w_m));
+        let q_air = f.get("Q_air");
+        assert!(
+            (q_a + q_b - q_air).abs() <= 1e-12 * Q_FREE,
+            "Q_air {q_air} vs the law {}",
+            q_a + q_b
+        );
+        let pn = P_ATM * (q_a * (p_a / P_ATM).ln_1p() + q_b * (p_b / P_ATM).ln_1p());
+        let pn_out = f.get("P_pn");
+        assert!(
+            (pn_out - pn).abs() <= 1e-12 * pn + 1e-12,
+            "P_pn {pn_out} vs {pn}"
+        );
+        let motor = f.get("tau_m") * w_m;
+        assert!(pn - motor >= 0.0, "motor loss {} W", pn - motor);
+        for (p, w) in [(p_a, w_m), (p_b, -w_m)] {
+            let x = w / (W_FREE * law(p / BAR).0);
+            if p > 0.01 * BAR && x > 1.0 && x < 1.95 {
+                overrun += 1;
+            } else if p > 0.01 * BAR && x > 2.05 {
+                brake += 1;
+            } else if p > 0.01 * BAR && x < -1.05 {
+                backward += 1;
+            }
+        }
+        let p_g = tau * w_m / N;
+        if p_g > 1.0 {
+            fwd += 1;
+        } else if p_g < -1.0 {
+            back += 1;
+        }
+        Sample {
+            pn,
+            pn_out,
+            motor,
+            out: tau * w_out,
+            visc: b_rotor * w_m * w_m,
+            damp: c * (w_m / N - w_out).powi(2),
+            gear: gear_loss(tau, w_m),
+        }
+    };
+    let stored = |f: &Fmu<Pm>| 0.5 * j * f.get("omega_m").powi(2) + spring_energy(&m, f.get("phi"));
+    let e0 = stored(&f);
+    // Work: pn, pn (output), motor, |motor|, out, visc, damp, gear.
+    let mut w = [0.0f64; 8];
+    let mut t = 0.0;
+    for _ in 0..steps {
+        let [u_a, u_b, th, w_out] = inputs(t);
+        for (name, v) in [
+            ("u_A", u_a),
+            ("u_B", u_b),
+            ("theta_out", th),
+            ("omega_out", w_out),
+        ] {
+            assert_eq!(f.set(name, v), fmi2OK);
+        }
+        let s0 = sample(w_out);
+        assert_eq!(f.step(t, h), fmi2OK, "{:?}", f.messages());
+        t += h;
+        let s1 = sample(w_out);
+        let add = [
+            (s0.pn, s1.pn),
+            (s0.pn_out, s1.pn_out),
+            (s0.motor, s1.motor),
+            (s0.motor.abs(), s1.motor.abs()),
+            (s0.out, s1.out),
+            (s0.visc, s1.visc),
+            (s0.damp, s1.damp),
+            (s0.gear, s1.gear),
+        ];
+        for (k, (a, b)) in add.iter().enumerate() {
+            w[k] += 0.5 * h * (a + b);
+        }
+    }
+    let de = stored(&f) - e0;
+    let [w_pn, w_pn_out, w_motor, w_abs, w_out, l_visc, l_damp, l_gear] = w;
     let l_motor = w_pn - w_motor;
-    let balance = w_pn - (w_out + (e1 - e0) + l_motor + l_visc + l_gear + l_damp);
+    let residual = w_motor - (w_out + de + l_visc + l_gear + l_damp);
     println!(
-        "W_pn {w_pn:.3} J = W_out {w_out:.3} + dE {:.3e} + L_motor {l_motor:.3} + L_visc {l_visc:.4} \
-         + L_gear {l_gear:.3} + L_damp {l_damp:.4}; residual {balance:.3e} J of {w_abs:.3} J; \
-         forward {fwd} / back-driven {back} steps",
-        e1 - e0
+        "W_pn {w_pn:.4} J (output P_pn integrated: {w_pn_out:.4} J) = W_out {w_out:.4} + dE {de:.3e} \
+         + L_motor {l_motor:.4} + L_visc {l_visc:.4} + L_gear {l_gear:.4} + L_damp {l_damp:.4}; \
+         residual {residual:.3e} J of {w_abs:.4} J ({:.2e}); samples: gear forward {fwd} / back-driven \
+         {back}, a port above 0.01 bar overrun on its line {overrun} / braking saturated {brake} / pushed backward \
+         saturated {backward}",
+        residual / w_abs
     );
     assert!(
         fwd > 10_000 && back > 10_000,
         "both power flows: {fwd} {back}"
     );
-    assert!(l_visc > 0.0 && l_gear > 0.0 && l_damp > 0.0);
     assert!(
-        balance.abs() <= 1e-6 * w_abs,
-        "energy residual {balance:e} J of {w_abs} J"
+        overrun > 1_000 && brake > 1_000 && backward > 1_000,
+        "{overrun} {brake} {backward}"
+    );
+    assert!(l_motor > 0.0 && l_visc > 0.0 && l_gear > 0.0 && l_damp > 0.0);
+    assert!(
+        residual.abs() <= 1e-6 * w_abs,
+        "energy residual {residual:e} J of {w_abs} J"
     );
 }
 
@@ -559,7 +916,8 @@ fn analytic_jacobian_matches_central_differences() {
     // zero speed): forward and back-driven, both valve orders, hysteresis, reversed output,
     // catalogue and gauge-ratio factors. Central differences (increment 1e-6 of the magnitude,
     // at least 1e-6 of the nominal): 1e-6 relative plus 1e-8 of the row's largest entry.
-    let points: [[f64; NC]; 4] = [
+    // The last point puts port A inside the rounding at twice its free speed (x = 1.99).
+    let points: [[f64; NC]; 5] = [
         [
             4.5e5, 1.2e5, 3e5, -2e5, 7.5, 2.2, 31.0, 350.0, 4.6e-4, 8.0, 2.0, 0.3, 2.0,
         ],
@@ -571,6 +929,9 @@ fn analytic_jacobian_matches_central_differences() {
         ],
         [
             3.5e5, 3.5e5, 0.0, 0.0, 5.0, 5.0, 0.0, -200.0, 2e-4, 6.0, 6.0, 0.5, 1.0,
+        ],
+        [
+            6.5e5, 0.8e5, 0.0, 0.0, 6.2, 1.3, 3.0, 2090.0, 1e-4, 6.5, 0.8, 0.0, 20.0,
         ],
     ];
     let variants = [
