@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMotor" guid="{d9e44ffe-0aae-3394-1284-11033c9234ee}" description="Actuation unit of seed 004: two proportional pressure valves (0-10 V -&gt; 0-6 bar, first- or second-order pressure response, zero-point suppression, optional hysteresis) feeding a reversible vane air motor (linear torque-speed line scaled by catalogue pressure correction factors, air consumption, rotor inertia), driving the output shaft through a harmonic drive (ratio, forward/back-driven efficiency, three-segment stiffness with damping). Force-element causality: inputs valve voltages and output-shaft angle and speed; output shaft torque." generationTool="exosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMotor" guid="{862ebfe7-3a77-40d6-c77c-71a42d3c3e83}" description="Actuation unit of seed 004: two proportional pressure valves (0-10 V -&gt; 0-6 bar, first- or second-order pressure response, zero-point suppression, optional hysteresis) feeding a reversible vane air motor (linear torque-speed line scaled by catalogue pressure correction factors, air consumption, rotor inertia), driving the output shaft through a harmonic drive (ratio, forward/back-driven efficiency, three-segment stiffness with damping). Force-element causality: inputs valve voltages and output-shaft angle and speed; output shaft torque." generationTool="exosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PneumaticMotor" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <CoSimulation modelIdentifier="PneumaticMotor" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
@@ -174,8 +174,8 @@
       <Real unit="1" start="0.7" min="0" max="1"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="P_eps" valueReference="21" description="Back-driven gear power over which the efficiency switches smoothly (stall counts as forward)" causality="parameter" variability="fixed">
-      <Real unit="W" start="1" min="1e-9"/>
+    <ScalarVariable name="omega_eps" valueReference="21" description="Output-side gear speed against the torque over which the efficiency switches smoothly from forward to back-driven (stall counts as forward)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.05" min="1e-9"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="T1" valueReference="22" description="Torque at the end of the K1 segment (HFUC-32-100 catalogue)" causality="parameter" variability="fixed">
@@ -210,8 +210,8 @@
       <Real unit="1/s" start="0" min="0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="f_sensor" valueReference="30" description="Bandwidth of the torque feedback tau_FB (first-order sensor and filter; assumed: 20 Hz keeps a torque loop below the 92 Hz flexspline mode)" causality="parameter" variability="fixed">
-      <Real unit="Hz" start="20" min="0.001"/>
+    <ScalarVariable name="f_sensor" valueReference="30" description="Bandwidth of the torque feedback tau_FB (first-order sensor and filter; assumed: 10 Hz keeps a torque loop clear of the 92 Hz flexspline mode)" causality="parameter" variability="fixed">
+      <Real unit="Hz" start="10" min="0.001"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="p_A_start" valueReference="31" description="Initial pressure at port A" causality="parameter" variability="fixed">

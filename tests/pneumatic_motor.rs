@@ -613,8 +613,8 @@ fn two_chambers_reverse_and_damper() {
     // meets a damper -2 T_stall f_T/(omega_free f_n) N^2 omega_out / eta_back (1e-6). The motor's
     // torque is linear in the speed down to 0 (tau_m = -2 T_stall f_T/(omega_free f_n) omega_m at
     // 1, 0.1 and 0.01 rad/s of the output, 1e-6): no holding torque, a steady load is not held, the
-    // shaft creeps at load/damping. (At the output, below P_eps = 1 W of back-driven power the gear
-    // blends toward eta_forward, so the output torque is checked at 1 rad/s only.)
+    // shaft creeps at load/damping. (At the output, below omega_eps = 0.05 rad/s the gear blends
+    // toward eta_forward, so the output torque is checked at 1 rad/s only.)
     let stall_6 = N * ETA_F * T_STALL * 0.95;
     let f = Fmu::<Pm>::initialized(true, &[("u_B", 10.0), ("p_B_start", 6.0 * BAR)], &[]);
     rel(steady(&f, 0.0, 1.0), -stall_6, 1e-6, "port B");
@@ -726,12 +726,13 @@ fn spring_energy(m: &Pm, phi: f64) -> f64 {
 }
 
 /// Gear loss [W] by the stated law (README): the motor side takes T_load = tau/N (g/eta_forward +
-/// (1 - g) eta_back) from the rotor, g the smoothstep of z = clamp((tau w_g + P_eps)/P_eps, 0, 1)
-/// (forward g = 1, back-driven g = 0, P_eps = 1 W), while the output side passes tau w_g (w_g =
-/// omega_m/N, no reversal).
+/// (1 - g) eta_back) from the rotor, g the smoothstep of z = clamp((sign(tau) w_g + omega_eps)/
+/// omega_eps, 0, 1) (forward g = 1, back-driven g = 0, omega_eps = 0.05 rad/s), while the output
+/// side passes tau w_g (w_g = omega_m/N, no reversal).
 fn gear_loss(tau: f64, w_m: f64) -> f64 {
     let w_g = w_m / N;
-    let z = (tau * w_g + 1.0).clamp(0.0, 1.0);
+    let along = if tau >= 0.0 { w_g } else { -w_g };
+    let z = ((along + 0.05) / 0.05).clamp(0.0, 1.0);
     let g = z * z * (3.0 - 2.0 * z);
     tau / N * (g / ETA_F + (1.0 - g) * ETA_B) * w_m - tau * w_g
 }

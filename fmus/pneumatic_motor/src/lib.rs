@@ -537,20 +537,23 @@ pub struct PneumaticMotor {
         description = "Gear efficiency when back-driven (load drives the motor), in (0, 1]"
     )]
     pub eta_back: f64,
-    /// Width of the forward/back efficiency switch [W]. Inside the band the gear damps the rotor
-    /// with about `tau^2 (1/eta_forward - eta_back) 1.5/(P_eps N^2)` (a regularised friction
-    /// lock), so a rotor that swings back at stall creeps to its equilibrium with the time constant
-    /// of that damping over the reflected stiffness `K/N^2`: 45 ms at 60 Nm with the defaults
-    /// (0.45 s with 0.1 W). Inside the band the loss can be slightly negative (below 0.1 W here).
+    /// Width of the forward/back efficiency switch, as output-side gear speed [rad/s]. The mode
+    /// follows the direction of the power flow: forward while the gear turns along the torque it
+    /// passes, back-driven against it, blended over `omega_eps` of speed against the torque (stall
+    /// counts as forward). Inside the band the gear damps the rotor with up to
+    /// `|tau| (1/eta_forward - eta_back) 1.5/(omega_eps N^2)` (a regularised friction lock). The
+    /// blend depends on the speed alone, so the stiffness the rotor sees stays K e/N^2 (blended by
+    /// the gear power, as before, it fell by up to half inside the band and pulled the flexspline
+    /// mode down into a torque loop's range).
     #[var(
-        name = "P_eps",
+        name = "omega_eps",
         causality = "parameter",
-        unit = "W",
-        start = 1.0,
+        unit = "rad/s",
+        start = 0.05,
         min = 1e-9,
-        description = "Back-driven gear power over which the efficiency switches smoothly (stall counts as forward)"
+        description = "Output-side gear speed against the torque over which the efficiency switches smoothly from forward to back-driven (stall counts as forward)"
     )]
-    pub p_eps: f64,
+    pub omega_eps: f64,
     /// End of the first stiffness segment [N m].
     #[var(
         name = "T1",
@@ -637,9 +640,9 @@ pub struct PneumaticMotor {
         name = "f_sensor",
         causality = "parameter",
         unit = "Hz",
-        start = 20.0,
+        start = 10.0,
         min = 1e-3,
-        description = "Bandwidth of the torque feedback tau_FB (first-order sensor and filter; assumed: 20 Hz keeps a torque loop below the 92 Hz flexspline mode)"
+        description = "Bandwidth of the torque feedback tau_FB (first-order sensor and filter; assumed: 10 Hz keeps a torque loop clear of the 92 Hz flexspline mode)"
     )]
     pub f_sensor: f64,
     // ---- start values ----
@@ -1062,9 +1065,13 @@ impl PneumaticMotor {
         let (k, dk) = twist_torque(x[PHI].val(), self.stiffness(), self.kink_smoothing);
         let tau_spring = x[PHI].chain(k, dk);
         let tau = tau_spring + dphi * self.c_twist;
-        let p_g = tau * w_g;
-        let z = ((p_g.val() + self.p_eps) / self.p_eps).clamp(0.0, 1.0);
-        let g = p_g.chain(z * z * (3.0 - 2.0 * z), 6.0 * z * (1.0 - z) / self.p_eps);
+        // Gear speed along the torque it passes: > 0 forward (the motor drives), < 0 back-driven.
+        let along = w_g * if tau.val() >= 0.0 { 1.0 } else { -1.0 };
+        let z = ((along.val() + self.omega_eps) / self.omega_eps).clamp(0.0, 1.0);
+        let g = along.chain(
+            z * z * (3.0 - 2.0 * z),
+            6.0 * z * (1.0 - z) / self.omega_eps,
+        );
         let e = g * (1.0 / self.eta_forward - self.eta_back) + self.eta_back;
         let t_load = tau * e * s_n;
         let dw = (tau_m - w * self.b_rotor - t_load) / self.j_rotor;
@@ -1076,7 +1083,7 @@ impl PneumaticMotor {
             q_air: q_a + q_b,
             p_pn,
             p_mech: tau * x[W_O],
-            p_gear_loss: t_load * w - p_g,
+            p_gear_loss: t_load * w - tau * w_g,
             tau_spring,
         }
     }
@@ -1127,7 +1134,7 @@ impl Model for PneumaticMotor {
             "P_pn = p_atm sum_i Q_i ln(1 + p_i/p_atm)",
             "w_g = s w_m/N; der(phi) = w_g - omega_out + k_correction (s theta_m/N - theta_out - phi)",
             "tau = K(phi) + c_twist der(phi); K: slopes K1, K2, K3 with breakpoints T1, T2, kinks rounded",
-            "T_load = s tau/N (g/eta_forward + (1 - g) eta_back), g = smoothstep over tau w_g in [-P_eps, 0]",
+            "T_load = s tau/N (g/eta_forward + (1 - g) eta_back), g = smoothstep over sign(tau) w_g in [-omega_eps, 0]",
             "der(theta_m) = w_m; J_rotor der(w_m) = T_m - b_rotor w_m - T_load; P_mech = tau omega_out",
             "der(tau_FB) = 2 pi f_sensor (tau - tau_FB), tau_FB = tau at the start",
         ],
