@@ -81,7 +81,7 @@ def test_muscle_torque_is_70_percent_and_tracking_within_5_percent(demo):
     """Seed 004's purpose: wearing the exoskeleton, the peak muscle (hip) torque is 70 % of the
     peak required torque (allowed 68-72 %), and each unit tracks its set torque
     T_SET = 0.15 x hip.tau (30 % of its hip's share) with |T_FB - T_SET| below 5 % of the peak
-    set torque. Measured: 71.3 %, 3.8 %. The set point is checked to be 0.15 of the required
+    set torque. Measured: 71.1 %, 4.1 %. The set point is checked to be 0.15 of the required
     torque (exact, by the connection's linear transformation), and the true output torque of the
     units (not the sensor's) tracks within 5 % too."""
     e, stdout = demo
