@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HumanBody" guid="{482ba309-47e0-94a2-99ae-d08904631d76}" description="Sagittal-plane human body: shank, thigh and HAT (head, arms, trunk) on fixed feet, with ankle, knee and hip joints each driven by a motion law (inverse dynamics: the torques the motion needs) or free (forward dynamics from actuator torques). Segment values from body mass, height and sex (de Leva 1996, Winter/Dempster or slender rods), optional exoskeleton link masses, three linear actuators with attachment points scaled with height." generationTool="exosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HumanBody" guid="{2b582f42-027e-27d2-f42c-e1b28e3a4cad}" description="Sagittal-plane human body: shank, thigh and HAT (head, arms, trunk) on fixed feet, with ankle, knee and hip joints each driven by a motion law (inverse dynamics: the torques the motion needs) or free (forward dynamics from actuator torques). Segment values from body mass, height and sex (de Leva 1996, Winter/Dempster or slender rods), optional exoskeleton link masses, three linear actuators with attachment points scaled with height." generationTool="exosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="HumanBody" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <CoSimulation modelIdentifier="HumanBody" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
@@ -694,15 +694,15 @@
       <Unknown index="100"/>
       <Unknown index="101"/>
       <Unknown index="102"/>
-      <Unknown index="115"/>
-      <Unknown index="116"/>
-      <Unknown index="117"/>
-      <Unknown index="123"/>
-      <Unknown index="124"/>
-      <Unknown index="125"/>
-      <Unknown index="131"/>
-      <Unknown index="132"/>
-      <Unknown index="133"/>
+      <Unknown index="115" dependencies="93 107" dependenciesKind="dependent dependent"/>
+      <Unknown index="116" dependencies="93 94 107 108" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="93 107" dependenciesKind="dependent dependent"/>
+      <Unknown index="123" dependencies="72 105" dependenciesKind="dependent dependent"/>
+      <Unknown index="124" dependencies="72 73 105 106" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="72 105" dependenciesKind="dependent dependent"/>
+      <Unknown index="131" dependencies="51 103" dependenciesKind="dependent dependent"/>
+      <Unknown index="132" dependencies="51 52 103 104" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="133" dependencies="51 103" dependenciesKind="dependent dependent"/>
       <Unknown index="134"/>
       <Unknown index="135"/>
       <Unknown index="136"/>

@@ -630,3 +630,131 @@ fn singular_poses_give_no_nan() {
         check(&f);
     }
 }
+
+#[test]
+fn declared_output_dependencies_hold_for_every_joint_mode_and_law() {
+    // Outputs that declare `depends` (q, w, and the actuators' length, rate and arm) must not
+    // change when any other input or state changes, whatever the modes and laws (the master
+    // builds its algebraic-loop graph from them): each joint Free, Driven by the Input law,
+    // or Driven by the cycloid, in every combination; every Real input and every state is moved
+    // by 1e-2 relative (plus 1e-2) from a generic point and the outputs compared exactly.
+    use exosim::model::{real_inputs, ModelInterface};
+    let vars = Body::VARIABLES;
+    let name = |vr: u32| vars[vr as usize].name;
+    let modes = [
+        (joint_mode::FREE, motion_law::CONSTANT),
+        (joint_mode::DRIVEN, motion_law::INPUT),
+        (joint_mode::DRIVEN, motion_law::CYCLOIDAL),
+    ];
+    let declared: Vec<(u32, Vec<&str>)> = vars
+        .iter()
+        .filter_map(|v| v.depends_on.map(|d| (v.value_reference, d.to_vec())))
+        .collect();
+    assert!(
+        declared.len() >= 15,
+        "{} outputs declare dependencies",
+        declared.len()
+    );
+    let mut checked = 0;
+    for a in modes {
+        for k in modes {
+            for h in modes {
+                let mut m = Body::default();
+                (m.ankle_mode, m.ankle_law) = a;
+                (m.knee_mode, m.knee_law) = k;
+                (m.hip_mode, m.hip_law) = h;
+                (m.ankle_amplitude, m.knee_amplitude, m.hip_amplitude) = (0.3, 0.8, 0.9);
+                m.validate().unwrap();
+                m.initialize(0.0).unwrap();
+                let mut x = vec![0.0; Body::N_STATES];
+                for (i, xi) in x.iter_mut().enumerate() {
+                    *xi = 0.1 + 0.07 * i as f64;
+                }
+                m.set_states(&x);
+                for (i, vr) in real_inputs::<Body>().into_iter().enumerate() {
+                    assert!(m.set_real(vr, 0.2 + 0.05 * i as f64));
+                }
+                let t = 0.7;
+                m.calculate(t);
+                let base: Vec<f64> = declared
+                    .iter()
+                    .map(|(vr, _)| m.get_real(*vr).unwrap())
+                    .collect();
+                let knowns: Vec<(u32, bool)> = real_inputs::<Body>()
+                    .into_iter()
+                    .map(|vr| (vr, false))
+                    .chain(Body::STATE_VRS.iter().map(|&vr| (vr, true)))
+                    .collect();
+                for &(kvr, is_state) in &knowns {
+                    let mut p = m.clone();
+                    if is_state {
+                        let i = Body::STATE_VRS.iter().position(|&s| s == kvr).unwrap();
+                        let mut y = x.clone();
+                        y[i] += 1e-2 * (1.0 + y[i].abs());
+                        p.set_states(&y);
+                    } else {
+                        let v = p.get_real(kvr).unwrap();
+                        assert!(p.set_real(kvr, v + 1e-2 * (1.0 + v.abs())));
+                    }
+                    p.calculate(t);
+                    for ((vr, deps), b) in declared.iter().zip(&base) {
+                        if !deps.contains(&name(kvr)) {
+                            let after = p.get_real(*vr).unwrap();
+                            assert!(
+                                after == *b,
+                                "{} changed from {b} to {after} when {} moved (modes {a:?} {k:?} {h:?}); declared {deps:?}",
+                                name(*vr),
+                                name(kvr)
+                            );
+                            checked += 1;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(checked > 5_000, "{checked} checks");
+}
+
+#[test]
+fn second_rotary_inputs_add_to_the_first() {
+    // tau_act = tau_in + tau_in2 + F arm at every joint (1e-12), seed 004's two hip units.
+    let mut m = Body::default();
+    m.validate().unwrap();
+    m.initialize(0.0).unwrap();
+    (m.ankle_tau_in, m.ankle_tau_in2) = (1.5, -4.0);
+    (m.knee_tau_in, m.knee_tau_in2) = (2.0, 7.0);
+    (m.hip_tau_in, m.hip_tau_in2) = (-30.0, -29.0);
+    (m.hip_act_force, m.knee_act_force, m.ankle_act_force) = (100.0, -50.0, 20.0);
+    m.calculate(1.2);
+    let cases = [
+        (
+            m.ankle_tau_act,
+            -2.5 + 20.0 * m.ankle_act_arm,
+            m.ankle_tau - m.ankle_tau_act,
+            m.ankle_tau_muscle,
+        ),
+        (
+            m.knee_tau_act,
+            9.0 - 50.0 * m.knee_act_arm,
+            m.knee_tau - m.knee_tau_act,
+            m.knee_tau_muscle,
+        ),
+        (
+            m.hip_tau_act,
+            -59.0 + 100.0 * m.hip_act_arm,
+            m.hip_tau - m.hip_tau_act,
+            m.hip_tau_muscle,
+        ),
+    ];
+    for (act, expected, muscle, out) in cases {
+        assert!(
+            (act - expected).abs() <= 1e-12 * expected.abs().max(1.0),
+            "{act} vs {expected}"
+        );
+        assert!(
+            (muscle - out).abs() <= 1e-12 * muscle.abs().max(1.0),
+            "{muscle} vs {out}"
+        );
+    }
+}

@@ -1432,6 +1432,7 @@ pub struct HumanBody {
     #[var(
         name = "hipAct.length",
         causality = "output",
+        depends = "hip.q_free hip.q_in",
         unit = "m",
         display_unit = "mm",
         description = "Distance between the attachment points of the hip actuator"
@@ -1441,6 +1442,7 @@ pub struct HumanBody {
     #[var(
         name = "hipAct.rate",
         causality = "output",
+        depends = "hip.q_free hip.w_free hip.q_in hip.w_in",
         unit = "m/s",
         description = "Rate of change of the hip actuator length"
     )]
@@ -1449,6 +1451,7 @@ pub struct HumanBody {
     #[var(
         name = "hipAct.arm",
         causality = "output",
+        depends = "hip.q_free hip.q_in",
         unit = "m",
         display_unit = "mm",
         description = "Moment arm d(length)/d(hip.q): hip torque = F*arm"
@@ -1498,6 +1501,7 @@ pub struct HumanBody {
     #[var(
         name = "kneeAct.length",
         causality = "output",
+        depends = "knee.q_free knee.q_in",
         unit = "m",
         display_unit = "mm",
         description = "Distance between the attachment points of the knee actuator"
@@ -1507,6 +1511,7 @@ pub struct HumanBody {
     #[var(
         name = "kneeAct.rate",
         causality = "output",
+        depends = "knee.q_free knee.w_free knee.q_in knee.w_in",
         unit = "m/s",
         description = "Rate of change of the knee actuator length"
     )]
@@ -1515,6 +1520,7 @@ pub struct HumanBody {
     #[var(
         name = "kneeAct.arm",
         causality = "output",
+        depends = "knee.q_free knee.q_in",
         unit = "m",
         display_unit = "mm",
         description = "Moment arm d(length)/d(knee.q): knee torque = F*arm"
@@ -1564,6 +1570,7 @@ pub struct HumanBody {
     #[var(
         name = "ankleAct.length",
         causality = "output",
+        depends = "ankle.q_free ankle.q_in",
         unit = "m",
         display_unit = "mm",
         description = "Distance between the attachment points of the ankle actuator"
@@ -1573,6 +1580,7 @@ pub struct HumanBody {
     #[var(
         name = "ankleAct.rate",
         causality = "output",
+        depends = "ankle.q_free ankle.w_free ankle.q_in ankle.w_in",
         unit = "m/s",
         description = "Rate of change of the ankle actuator length"
     )]
@@ -1581,6 +1589,7 @@ pub struct HumanBody {
     #[var(
         name = "ankleAct.arm",
         causality = "output",
+        depends = "ankle.q_free ankle.q_in",
         unit = "m",
         display_unit = "mm",
         description = "Moment arm d(length)/d(ankle.q): ankle torque = F*arm"
