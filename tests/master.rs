@@ -1011,6 +1011,83 @@ fn algebraic_loops_are_reported_from_declared_feedthrough() {
     assert_eq!(system.order, [1, 0]);
 }
 
+#[test]
+fn feedthrough_to_an_output_nobody_reads_closes_no_loop() {
+    // A Mass whose modelDescription declares v to depend directly on its input F (index 5), in a
+    // cycle with the feedthrough Lag through x: the cycle closes through Mass.x, which does not
+    // depend on F, so there is no loop and the Mass (a body: force input) goes first. Once
+    // Mass.v also feeds a connection, the same cycle is an algebraic loop.
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let mass_v = edited_fmu("Mass", &d.join("MassV.fmu"), |t| {
+        t.replacen(
+            "<Unknown index=\"3\" dependencies=\"3\" dependenciesKind=\"dependent\"/>",
+            "<Unknown index=\"3\" dependencies=\"3 5\" dependenciesKind=\"dependent dependent\"/>",
+            1,
+        )
+    });
+    let through = edited_fmu("Lag", &d.join("Through.fmu"), |t| {
+        let start = t.find("<Outputs>").unwrap();
+        let end = t.find("</Outputs>").unwrap();
+        let edited = t[start..end]
+            .replacen("dependencies=\"1\"", "dependencies=\"1 3\"", 1)
+            .replacen(
+                "dependenciesKind=\"dependent\"",
+                "dependenciesKind=\"dependent dependent\"",
+                1,
+            );
+        format!("{}{edited}{}", &t[..start], &t[end..])
+    });
+    let refs: [(&str, &Path); 3] = [
+        ("MassV", &mass_v),
+        ("Through", &through),
+        ("Lag", &foreign::c_fmu("Lag")),
+    ];
+    let text = ssd_text(
+        &[("lag", "Through", &[]), ("mass", "MassV", &[])],
+        &[link("mass.x", "lag.u"), link("lag.x", "mass.F")],
+        1.0,
+        "",
+        "",
+        &[],
+    );
+    let system = load(&ssp(d, "unread", &text, &refs));
+    assert!(
+        system.algebraic_loops.is_empty(),
+        "{:?}",
+        system.algebraic_loops
+    );
+    assert_eq!(system.order, [1, 0], "the mass first");
+    let text = ssd_text(
+        &[
+            ("lag", "Through", &[]),
+            ("mass", "MassV", &[]),
+            ("probe", "Lag", &[]),
+        ],
+        &[
+            link("mass.x", "lag.u"),
+            link("lag.x", "mass.F"),
+            link("mass.v", "probe.u"),
+        ],
+        1.0,
+        "",
+        "",
+        &[],
+    );
+    let system = load(&ssp(d, "read", &text, &refs));
+    assert_eq!(
+        system.algebraic_loops.len(),
+        1,
+        "{:?}",
+        system.algebraic_loops
+    );
+    let lp = system.algebraic_loops[0].join(", ");
+    assert!(
+        lp.contains("mass.x -> lag.u") && lp.contains("lag.x -> mass.F"),
+        "{lp}"
+    );
+}
+
 // ---------------------------------------------------------------------------------------------
 // 8. Model Exchange FMUs stepped by exosim's integrator
 

@@ -1540,11 +1540,9 @@ impl System {
     }
 }
 
-/// Whether some output of `component` depends directly on its input `input` (from the
-/// ModelStructure; an output without a dependencies attribute may depend on every input).
 /// Whether one of `connected` (outputs of `component` that feed a connection) depends directly
-/// on `input`. Outputs that feed nothing cannot close a loop (a body's muscle torque depends on
-/// its actuator torque input, but nothing reads it back).
+/// on `input`, from the ModelStructure (an output without a dependencies attribute may depend on
+/// every input). Outputs that feed nothing cannot close a loop.
 fn feeds_through(component: &Component, input: &str, connected: &[&str]) -> bool {
     let md = &component.fmu.description;
     let Some(index) = md.index_of(input) else {
