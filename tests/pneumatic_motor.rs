@@ -1049,3 +1049,40 @@ fn bad_parameters_are_refused_naming_parameter_value_and_limit() {
     }
     assert_eq!(f.exit_init(), fmi2OK);
 }
+
+#[test]
+fn torque_feedback_is_a_first_order_sensor_of_the_output_torque() {
+    // tau_FB starts at the output torque (a twist phi_start of 2e-4 rad: tau = K1 phi = 13.4 N m),
+    // and der(tau_FB) = 2 pi f_sensor (tau - tau_FB) (1e-12) with tau_FB away from tau, at the
+    // default 10 Hz and at 35 Hz.
+    for f in [10.0, 35.0] {
+        let mut m = Pm {
+            phi_start: 2e-4,
+            f_sensor: f,
+            ..Pm::default()
+        };
+        m.initialize(0.0).unwrap();
+        let e = m.evaluate();
+        assert!(
+            (m.tau_fb - e.tau).abs() <= 1e-12 * e.tau.abs(),
+            "start {} vs {}",
+            m.tau_fb,
+            e.tau
+        );
+        assert!(e.tau > 13.0, "{}", e.tau);
+        let mut x = vec![0.0; Pm::N_STATES];
+        m.get_states(&mut x);
+        let fb = Pm::STATE_VRS
+            .iter()
+            .position(|&vr| Pm::VARIABLES[vr as usize].name == "tau_FB")
+            .unwrap();
+        x[fb] = 0.25 * e.tau;
+        m.set_states(&x);
+        let d = m.evaluate().der[fb];
+        let expected = 2.0 * std::f64::consts::PI * f * (e.tau - 0.25 * e.tau);
+        assert!(
+            (d - expected).abs() <= 1e-12 * expected.abs(),
+            "{d} vs {expected}"
+        );
+    }
+}
