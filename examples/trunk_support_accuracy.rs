@@ -20,7 +20,7 @@ fn main() {
         "run `cargo run --release -p exosim-cli -- pack` first"
     );
     let stop = 8.0;
-    let (_, rows) = TrunkSupport::new(&root.join("systems/trunk_support.ssd")).run(stop, 5e-6, 1);
+    let (_, rows) = TrunkSupport::new(&root.join("systems/trunk_support.ssd")).run(stop, 1e-5, 1);
     let reference: Vec<Vec<f64>> = (0..7)
         .map(|k| rows.iter().map(|r| r[k]).collect())
         .collect();
@@ -43,7 +43,7 @@ fn main() {
             let mut rec = Recorder::default();
             let cells = match system.run(&mut [&mut rec]) {
                 Ok(_) => {
-                    let every = (h / 5e-6).round() as usize;
+                    let every = (h / 1e-5).round() as usize;
                     [1usize, 2, 3]
                         .iter()
                         .map(|&k| {

@@ -63,16 +63,16 @@ fn columns(rows: &[[f64; 7]]) -> Vec<Vec<f64>> {
 
 #[test]
 fn gauss_seidel_at_1ms_matches_the_monolithic_reference_within_1_percent() {
-    // The reference is converged for a 1 % comparison: RK4 at 1e-5 s and 2e-5 s agree within
-    // 1e-4 of each range (measured 1.8e-5; the valve clamps and the limiter cost RK4 its order).
+    // The reference is converged: RK4 at 2e-5 s and 1e-5 s agree within 1e-6 of each range
+    // (measured 5e-9).
     let ssd = root().join("systems/trunk_support.ssd");
     let stop = 8.0;
-    let (t_ref, fine) = TrunkSupport::new(&ssd).run(stop, 5e-6, 200);
-    let (_, coarse) = TrunkSupport::new(&ssd).run(stop, 1e-5, 100);
+    let (t_ref, fine) = TrunkSupport::new(&ssd).run(stop, 1e-5, 100);
+    let (_, coarse) = TrunkSupport::new(&ssd).run(stop, 2e-5, 50);
     let (fine, coarse) = (columns(&fine), columns(&coarse));
     let conv = errors(&coarse, &fine);
-    println!("reference RK4 1e-5 vs 5e-6 s: {conv:?}");
-    assert!(conv.iter().all(|&e| e <= 1e-4), "{conv:?}");
+    println!("reference RK4 2e-5 vs 1e-5 s: {conv:?}");
+    assert!(conv.iter().all(|&e| e <= 1e-6), "{conv:?}");
 
     let (t, cosim) = cosimulate(Algorithm::GaussSeidel, 1e-3, stop);
     assert_eq!(t.len(), t_ref.len());
@@ -84,27 +84,8 @@ fn gauss_seidel_at_1ms_matches_the_monolithic_reference_within_1_percent() {
             100.0 * e
         );
     }
-    // Outside 0.5-1.5 s every torque is within 1 % of its range (measured 0.87 %). In that
-    // window the units run at low pressure, their motors back-driven beyond the free speed of
-    // that pressure, where the torque line saturates and no longer damps the rotor: the torque
-    // loops are lightly damped there and the 1 ms sample delay shifts their transients (measured
-    // 4.2 % on the exoskeleton torque, 1.7 % on the muscle torque; issue 12's 1 % is not met
-    // there). The required torque is the driven body's own (exact).
-    let outside: Vec<bool> = t.iter().map(|&t| !(0.5..1.5).contains(&t)).collect();
-    let pick = |cols: &[Vec<f64>]| -> Vec<Vec<f64>> {
-        cols.iter()
-            .map(|c| {
-                c.iter()
-                    .zip(&outside)
-                    .filter(|p| *p.1)
-                    .map(|p| *p.0)
-                    .collect()
-            })
-            .collect()
-    };
-    let smooth = errors(&pick(&cosim), &pick(&fine));
-    println!("outside 0.5-1.5 s: {smooth:?}");
-    assert!(err[0] <= 1e-9, "{err:?}");
-    assert!(smooth[..5].iter().all(|&e| e <= 0.01), "{smooth:?}");
-    assert!(err[1..5].iter().all(|&e| e <= 0.05), "{err:?}");
+    // The exoskeleton, muscle and unit torques and the valve voltages within 1 % of their range
+    // (measured 0.17 %, 0.07 %, 0.08 %, 0.19 %; the required torque is the driven body's own, a
+    // function of time only).
+    assert!(err[1..].iter().all(|&e| e <= 0.01), "{err:?}");
 }

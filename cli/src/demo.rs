@@ -29,12 +29,23 @@ pub const RECORDED: &[&str] = &[
     "motorR.p_A",
 ];
 
-/// Seed 004, Table III: maximum torque on each hip [N m].
-pub const SEED_TABLE_III: [(&str, f64); 4] = [
-    ("without exoskeleton, model A (Amesim)", 123.0),
-    ("without exoskeleton, model B (free-body diagram)", 98.0),
-    ("wearing the exoskeleton, model A", 72.0),
-    ("wearing the exoskeleton, free-body equilibrium", 79.0),
+/// Seed 004, Table III and its text: maximum torque on each hip [N m], and whether it is the
+/// wearer's torque without (false) or with (true) the exoskeleton. The free-body figure without
+/// the exoskeleton is half the seed's 266 N m for both hips.
+pub const SEED_TABLE_III: [(&str, f64, bool); 5] = [
+    ("without exoskeleton, model A (Amesim)", 123.0, false),
+    (
+        "without exoskeleton, model B (trunk inertia B)",
+        98.0,
+        false,
+    ),
+    (
+        "without exoskeleton, free-body diagram (266/2)",
+        133.0,
+        false,
+    ),
+    ("wearing the exoskeleton, model A", 72.0, true),
+    ("wearing the exoskeleton, free-body equilibrium", 79.0, true),
 ];
 
 /// The figures of one trunk-support run. Torques are magnitudes; "total" is both hips, "per
@@ -159,24 +170,28 @@ impl TrunkSupport {
             self.peak_pressure / 1e5
         );
         let _ = writeln!(s, "\nseed 004 Table III (maximum torque on each hip):");
-        let ours = [
-            per(self.peak_required),
-            per(self.peak_required),
-            per(self.peak_muscle),
-            per(self.peak_muscle),
-        ];
         let _ = writeln!(
             s,
             "  {:<50} {:>8} {:>8} {:>8}",
             "", "seed", "exosim", "diff"
         );
-        for ((label, seed), ours) in SEED_TABLE_III.iter().zip(ours) {
+        for (label, seed, wearing) in SEED_TABLE_III {
+            let ours = per(if wearing {
+                self.peak_muscle
+            } else {
+                self.peak_required
+            });
             let _ = writeln!(
                 s,
                 "  {label:<50} {seed:>6.0} Nm {ours:>6.1} Nm {:>+7.1} %",
                 100.0 * (ours / seed - 1.0)
             );
         }
+        let _ = writeln!(
+            s,
+            "  with / without the exoskeleton: seed 72/123 = 59 % (model A), 79/133 = 59 % (free body); exosim {:.1} %",
+            100.0 * self.muscle_ratio()
+        );
         s
     }
 }

@@ -115,11 +115,12 @@ pub fn pack_systems(out_dir: &Path) -> Result<Vec<PathBuf>, String> {
     for ssd in ssds {
         let text = std::fs::read_to_string(&ssd)
             .map_err(|e| format!("cannot read {}: {e}", ssd.display()))?;
+        let decl = exosim::master::ssp::SystemStructure::parse(&text, &ssd, &dir)
+            .map_err(|e| e.to_string())?;
         let mut entries: Vec<String> = Vec::new();
-        for part in text.split("source=\"").skip(1) {
-            let entry = part.split('"').next().unwrap_or_default().to_string();
-            if !entries.contains(&entry) {
-                entries.push(entry);
+        for c in &decl.components {
+            if !entries.contains(&c.source) {
+                entries.push(c.source.clone());
             }
         }
         let mut files = Vec::new();

@@ -1,10 +1,11 @@
 //! The monolithic reference of `systems/trunk_support.ssd`: the same Rust models (HumanBody, two
 //! PneumaticMotors, two PidControllers) through the model core, no FMI in between, with the
-//! parameters and connections read from the .ssd, integrated as one ODE by classical RK4 with
-//! a fixed step (`h` = 1e-5 s resolves the fastest mode, the 92 Hz flexspline, 1000 steps per
-//! period; halving it changes the torques by < 1e-9 of their range). Couplings are algebraic:
-//! at each stage the PIDs see the current body torque and sensor states, the motors the current
-//! valve voltages and shaft motion, the body the current unit torques.
+//! parameters, the two linear transformations and the connection list read from (and checked
+//! against) the .ssd, integrated as one ODE by classical RK4 with a fixed step (1e-5 s resolves
+//! the fastest mode, the 92 Hz flexspline, with 1000 steps per period; tests/trunk_support.rs
+//! checks the convergence against 2e-5 s). Couplings are algebraic: at each stage the PIDs see
+//! the current body torque and sensor states, the motors the current valve voltages and shaft
+//! motion, the body the current unit torques.
 #![allow(dead_code)]
 
 use std::path::Path;
@@ -89,6 +90,36 @@ impl TrunkSupport {
         let mut pids = [PidController::default(), PidController::default()];
         apply(&mut pids[0], &decl, "pidL");
         apply(&mut pids[1], &decl, "pidR");
+        let mut wiring: Vec<String> = decl
+            .connections
+            .iter()
+            .map(|c| {
+                format!(
+                    "{}.{}->{}.{}",
+                    c.start_element.as_deref().unwrap_or(""),
+                    c.start_connector,
+                    c.end_element.as_deref().unwrap_or(""),
+                    c.end_connector
+                )
+            })
+            .collect();
+        wiring.sort();
+        let mut expected: Vec<String> = Vec::new();
+        for (s, input) in [("L", "hip.tau_in"), ("R", "hip.tau_in2")] {
+            expected.extend([
+                format!("motor{s}.tau->body.{input}"),
+                format!("body.hip.q->motor{s}.theta_out"),
+                format!("body.hip.w->motor{s}.omega_out"),
+                format!("body.hip.tau->pid{s}.u_s"),
+                format!("motor{s}.tau_FB->pid{s}.u_m"),
+                format!("pid{s}.y->motor{s}.u_A"),
+            ]);
+        }
+        expected.sort();
+        assert_eq!(
+            wiring, expected,
+            "the .ssd's connections are not the ones modelled here"
+        );
         let set_factor = factor(&decl, "pidL", "u_s");
         let fb_factor = factor(&decl, "pidL", "u_m");
         assert_eq!(set_factor, factor(&decl, "pidR", "u_s"));

@@ -98,10 +98,11 @@ def test_muscle_torque_is_70_percent_and_tracking_within_5_percent(demo):
     # body steps first (Gauss-Seidel, bodies first) with the units' torques of the last step
     units = e["motorL.tau"] + e["motorR.tau"]
     assert np.max(np.abs(e["body.hip.tau_act"][1:] - units[:-1])) <= 1e-9
-    # the demo prints the reduction and the seed's Table III
-    assert re.search(r"reduction: 2[89]\.\d %", stdout), stdout
-    for seed in ("123", "98", "72", "79"):
-        assert re.search(rf"\s{seed} Nm", stdout), (seed, stdout)
+    # the demo prints the figures of this run: the ratio, and per hip half the peaks of the CSV
+    printed = float(re.search(r"muscle peak = ([\d.]+) % of the required peak", stdout).group(1))
+    assert abs(printed - 100 * ratio) < 0.051, (printed, ratio)
+    per_hip = float(re.search(r"wearing it: +([\d.]+) N m per hip", stdout).group(1))
+    assert abs(per_hip - np.max(np.abs(e["body.hip.tau_muscle"])) / 2) < 0.051, per_hip
 
 
 def ssd_of(ssp: Path):
@@ -212,8 +213,11 @@ def test_fmpy_gauss_seidel_loop_reproduces_exosim(exosim_cli, system, tmp_path):
     """exosim's Gauss-Seidel run (the system's own algorithm, H = 1 ms) and the fmpy loop above,
     on the same FMU binaries: every compared signal within 1e-8 of its range."""
     e, log = run_exosim(exosim_cli, system, tmp_path, "gs")
-    order = re.search(r"order ([\w -> ]+)", log).group(1).split(" -> ")
-    assert order[0] == "body", log
+    # The order the README documents: the body first (its torque inputs feed no connected output
+    # directly), then each unit's motor before its PID (the PID's output depends directly on the
+    # motor's torque feedback), units in file order.
+    order = ["body", "motorL", "pidL", "motorR", "pidR"]
+    assert f"order {' -> '.join(order)}" in log, log
     f = fmpy_gauss_seidel(system, order, tmp_path)
     worst = 0.0
     for name in COMPARED:
@@ -261,6 +265,7 @@ def test_libcosim_jacobi_reproduces_exosim(exosim_cli, system, tmp_path):
     print(f"libcosim Jacobi vs exosim Jacobi: worst {worst:.3g} of the range")
     ratio, err = seed_figures(e)
     print(f"Jacobi at 1 ms: muscle ratio {ratio:.4f}, tracking error {100 * err:.2f} %")
+    assert 0.68 <= ratio <= 0.72 and err < 0.05
 
 
 def test_pythonfmu_pi_swap_gives_the_same_reduction(exosim_cli, system, pi_controller_fmu, libpython, tmp_path):
@@ -286,3 +291,16 @@ def test_pythonfmu_pi_swap_gives_the_same_reduction(exosim_cli, system, pi_contr
           f"(difference {100 * abs(r_theirs / r_ours - 1):.3f} %); tracking {100 * e_ours:.2f} / {100 * e_theirs:.2f} %")
     assert abs(r_theirs / r_ours - 1) <= 0.01
     assert e_theirs < 0.05
+
+
+def test_the_tracking_needs_the_wider_efficiency_blend(exosim_cli, system, tmp_path):
+    """What the .ssd's omega_eps = 0.2 rad/s buys: with the PneumaticMotor's default blend of
+    0.05 rad/s the pressure the units need jumps faster as the flexion ends (back-driven to
+    forward efficiency, a factor 1/(0.8 x 0.7)), and the tracking error peaks above the 5 % goal
+    (measured 5.68 %) while the muscle-torque ratio stays in 68-72 % (70.9 %)."""
+    e, _ = run_exosim(exosim_cli, system, tmp_path, "eps", "--set", "motorL.omega_eps=0.05",
+                      "--set", "motorR.omega_eps=0.05")
+    ratio, err = seed_figures(e)
+    print(f"omega_eps 0.05 rad/s: ratio {ratio:.4f}, tracking {100 * err:.2f} %")
+    assert 0.68 <= ratio <= 0.72
+    assert 0.05 < err < 0.065
