@@ -126,7 +126,7 @@ def ssd_of(ssp: Path):
     return comps, conns
 
 
-def fmpy_gauss_seidel(ssp: Path, order, tmp_path):
+def fmpy_gauss_seidel(ssp: Path, order, tmp_path, compared=COMPARED, stop=STOP):
     """A Gauss-Seidel master written out with fmpy.fmi2.FMU2Slave, with exosim's conventions:
     instantiate; setupExperiment(tolerance 1e-6, 0, stop); parameters from the .ssd; enter
     initialization; N sweeps of (read every connected output, then set every connected input,
@@ -163,7 +163,7 @@ def fmpy_gauss_seidel(ssp: Path, order, tmp_path):
 
     def record():
         out = []
-        for full in COMPARED:
+        for full in compared:
             comp, var = full.split(".", 1)
             s, vr, _ = fmus[comp]
             out.append(s.getReal([vr[var]])[0])
@@ -172,7 +172,7 @@ def fmpy_gauss_seidel(ssp: Path, order, tmp_path):
     for s, _, _ in fmus.values():
         s.instantiate()
     for s, vr, params in fmus.values():
-        s.setupExperiment(tolerance=1e-6, startTime=0.0, stopTime=STOP)
+        s.setupExperiment(tolerance=1e-6, startTime=0.0, stopTime=stop)
         for p, (kind, v) in params.items():
             if kind == "Real":
                 s.setReal([vr[p]], [float(v)])
@@ -195,7 +195,7 @@ def fmpy_gauss_seidel(ssp: Path, order, tmp_path):
         write(n)
     rows = [record()]
     h_ns = round(H * NS)
-    for i in range(int(round(STOP / H))):
+    for i in range(int(round(stop / H))):
         t, t_end = i * h_ns / NS, (i + 1) * h_ns / NS
         for n in order:
             write(n)
@@ -206,7 +206,7 @@ def fmpy_gauss_seidel(ssp: Path, order, tmp_path):
         s.terminate()
         s.freeInstance()
     a = np.array(rows)
-    return {name: a[:, k] for k, name in enumerate(COMPARED)}
+    return {name: a[:, k] for k, name in enumerate(compared)}
 
 
 def test_fmpy_gauss_seidel_loop_reproduces_exosim(exosim_cli, system, tmp_path):
