@@ -101,4 +101,5 @@ ssd=f'''<?xml version="1.0" encoding="UTF-8"?>
   </ssd:Annotations>
 </ssd:SystemStructureDescription>
 '''
-open("/work/main/systems/squat_hydraulic.ssd","w").write(ssd)
+import pathlib
+(pathlib.Path(__file__).resolve().parents[3] / "systems" / "squat_hydraulic.ssd").write_text(ssd)
