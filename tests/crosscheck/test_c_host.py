@@ -50,11 +50,12 @@ def test_every_function_with_two_interleaved_instances(host, pid_env):
 
 # The abuse list names PidController roles; other FMUs map them onto their own variables: a fixed
 # parameter (k), an input (u_s), an output (y), a parameter with a minimum (Ti, set to -1), an
-# Integer with a range (controllerType, set to 9), and NX, their number of states.
+# Integer with a range (controllerType, set to 9); NX, their number of states, is read from the
+# modelDescription's <Derivatives>.
 ABUSE_ROLES = {
-    "PneumaticMotor": ({"k": "N", "u_s": "u_A", "y": "tau", "Ti": "J_rotor", "controllerType": "valveOrder",
-                        "withFeedForward": "reverseDirection", "x_i": "phi", "der_x_i": "der(phi)",
-                        "yMax": "p_max"}, 9),
+    "PneumaticMotor": {"k": "N", "u_s": "u_A", "y": "tau", "Ti": "J_rotor", "controllerType": "valveOrder",
+                       "withFeedForward": "reverseDirection", "x_i": "phi", "der_x_i": "der(phi)",
+                       "yMax": "p_max"},
 }
 
 
@@ -63,8 +64,11 @@ def abuse_env(request, pid_env, packed, tmp_path):
     if request.param == "PidController":
         return pid_env
     model = request.param
-    roles, nx = ABUSE_ROLES[model]
+    roles = ABUSE_ROLES[model]
     fmu = packed / f"{model}.fmu"
+    from fmpy import read_model_description
+    nx = len(read_model_description(str(fmu)).derivatives)
+    assert nx == 10, nx  # PneumaticMotor: p_A, p_B, r_A, r_B, uh_A, uh_B, theta_m, omega_m, phi, tau_FB
     with zipfile.ZipFile(fmu) as z:
         z.extract(f"binaries/linux64/{model}.so", tmp_path)
     vrs, guid = value_references(fmu)
