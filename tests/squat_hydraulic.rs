@@ -1,7 +1,8 @@
 //! Seed 000's squat-to-stand system (systems/squat_hydraulic.ssd) co-simulated by exosim from the
 //! packed FMUs (dist/squat_hydraulic.ssp, written by `exosim pack`, which ci/test.sh runs first):
 //! the seed's consistency check (actuator forces equal the quasi-static forces of inverse
-//! dynamics where the motion is at rest), the strokes, and the peak forces and pressures.
+//! dynamics where the motion is at rest), the statics against a hand formula, the strokes, and
+//! the peak forces and pressures.
 
 use std::path::{Path, PathBuf};
 
@@ -44,10 +45,9 @@ fn param(decl: &SystemStructure, component: &str, name: &str) -> ParameterValue 
         .clone()
 }
 
-/// The body of the .ssd with every joint driven by the Input law at `q` and at rest: its
-/// torques are the quasi-static torques G(q), divided by the moment arms the actuator forces
-/// that hold the pose (hip, knee, ankle).
-fn quasi_static_forces(decl: &SystemStructure, q: [f64; 3]) -> [f64; 3] {
+/// A HumanBody with the .ssd's `body` parameters, every joint driven by the Input law at `q`
+/// (ankle, knee, hip) and at rest, evaluated.
+fn body_at(decl: &SystemStructure, q: [f64; 3]) -> HumanBody {
     let mut b = HumanBody::default();
     let c = decl.components.iter().find(|c| c.name == "body").unwrap();
     for p in &c.parameters {
@@ -63,14 +63,21 @@ fn quasi_static_forces(decl: &SystemStructure, q: [f64; 3]) -> [f64; 3] {
             other => panic!("{other:?}"),
         }
     }
-    (b.ankle_mode, b.knee_mode, b.hip_mode) =
-        (joint_mode::DRIVEN, joint_mode::DRIVEN, joint_mode::DRIVEN);
-    (b.ankle_law, b.knee_law, b.hip_law) =
-        (motion_law::INPUT, motion_law::INPUT, motion_law::INPUT);
+    let driven = joint_mode::DRIVEN;
+    (b.ankle_mode, b.knee_mode, b.hip_mode) = (driven, driven, driven);
+    let input = motion_law::INPUT;
+    (b.ankle_law, b.knee_law, b.hip_law) = (input, input, input);
     b.validate().unwrap();
     b.initialize(0.0).unwrap();
     (b.ankle_q_in, b.knee_q_in, b.hip_q_in) = (q[0], q[1], q[2]);
     b.calculate(0.0);
+    b
+}
+
+/// The quasi-static torques G(q) divided by the moment arms: the actuator forces (hip, knee,
+/// ankle) that hold pose `q` (ankle, knee, hip).
+fn quasi_static_forces(decl: &SystemStructure, q: [f64; 3]) -> [f64; 3] {
+    let b = body_at(decl, q);
     [
         b.hip_tau / b.hip_act_arm,
         b.knee_tau / b.knee_act_arm,
@@ -104,6 +111,12 @@ fn forces_equal_the_quasi_static_forces_at_rest_and_strokes_stay_inside() {
         "reference.ankle.q",
         "reference.knee.q",
         "reference.hip.q",
+        "reference.ankle.tau",
+        "reference.knee.tau",
+        "reference.hip.tau",
+        "reference.hipAct.arm",
+        "reference.kneeAct.arm",
+        "reference.ankleAct.arm",
     ]
     .iter()
     .map(|s| s.to_string())
@@ -113,27 +126,20 @@ fn forces_equal_the_quasi_static_forces_at_rest_and_strokes_stay_inside() {
     system.run(&mut [&mut rec]).unwrap();
     let col = |n: &str| rec.column(n).unwrap();
     let last = rec.time.len() - 1;
-    let at = |k: usize| {
-        (
-            [
-                col("body.ankle.q")[k],
-                col("body.knee.q")[k],
-                col("body.hip.q")[k],
-            ],
-            [col("cyl1.F")[k], col("cyl2.F")[k], col("cyl3.F")[k]],
-        )
+    let pose = |prefix: &str, k: usize| {
+        ["ankle", "knee", "hip"].map(|j| col(&format!("{prefix}.{j}.q"))[k])
     };
-    // The seed's consistency check: at the start (squat, at rest) and at the end (standing, 2 s
+    let forces = |k: usize| [1, 2, 3].map(|n| col(&format!("cyl{n}.F"))[k]);
+    // The seed's consistency check: at the start (squat, at rest) and at the end (standing, 4 s
     // after the rise, at rest: every joint slower than 1e-4 rad/s) the actuator forces equal the
     // quasi-static forces at the same pose within 1 % (measured: start 1e-9, the start pressures
-    // being computed from the same statics; end 1.3e-4 at most).
+    // being computed from the same statics; end 1.1e-5 at most).
     for j in ["ankle", "knee", "hip"] {
         let w = col(&format!("body.{j}.w"))[last];
         assert!(w.abs() < 1e-4, "{j} still moves at {w} rad/s");
     }
     for (label, k) in [("start", 0), ("end", last)] {
-        let (q, f) = at(k);
-        let qs = quasi_static_forces(&decl, q);
+        let (f, qs) = (forces(k), quasi_static_forces(&decl, pose("body", k)));
         for (i, name) in ["F1 (hip)", "F2 (knee)", "F3 (ankle)"].iter().enumerate() {
             let rel = (f[i] - qs[i]).abs() / qs[i].abs();
             println!(
@@ -148,8 +154,51 @@ fn forces_equal_the_quasi_static_forces_at_rest_and_strokes_stay_inside() {
             );
         }
     }
+    // The reference body's inverse dynamics (driven by the law) equals the statics where the law
+    // is at rest, at t = 0 and from t = 1 s on (1e-9): the dynamic and the static analysis agree
+    // at both ends of the motion, as the seed checks its model.
+    let f_ref = |k: usize| {
+        [
+            ("hip", "hipAct"),
+            ("knee", "kneeAct"),
+            ("ankle", "ankleAct"),
+        ]
+        .map(|(j, a)| col(&format!("reference.{j}.tau"))[k] / col(&format!("reference.{a}.arm"))[k])
+    };
+    let k_end = ((1.0 - rec.time[0]) / (rec.time[1] - rec.time[0])).round() as usize;
+    for k in [0, k_end, last] {
+        let (dynamic, statics) = (f_ref(k), quasi_static_forces(&decl, pose("reference", k)));
+        for i in 0..3 {
+            assert!(
+                (dynamic[i] - statics[i]).abs() <= 1e-9 * statics[i].abs(),
+                "t = {}: inverse dynamics {dynamic:?} vs statics {statics:?}",
+                rec.time[k]
+            );
+        }
+    }
+    // The statics against a hand formula at the end pose: the hip holds the HAT alone,
+    // tau_hip = -(m c)_HAT g sin(HAT angle from vertical), HAT angle = ankle - knee + hip.
+    let q = pose("body", last);
+    let b = body_at(&decl, q);
+    let moment = b.hat_m * b.hat_c + b.hat_m_exo * b.hat_c_exo;
+    let hand = -moment * b.g * (q[0] - q[1] + q[2]).sin();
+    println!(
+        "hip static torque at the end: {:.4} N m, hand formula {hand:.4} N m",
+        b.hip_tau
+    );
+    assert!((b.hip_tau - hand).abs() <= 1e-9 * hand.abs());
+    // The intended motion's peak forces (the reference's inverse dynamics) beside the run's.
+    for (i, name) in ["F1 (hip)", "F2 (knee)", "F3 (ankle)"].iter().enumerate() {
+        let intended = (0..=last).map(|k| f_ref(k)[i].abs()).fold(0.0f64, f64::max);
+        let run = (0..=last)
+            .map(|k| forces(k)[i].abs())
+            .fold(0.0f64, f64::max);
+        println!(
+            "{name}: peak force of the intended motion {intended:.0} N, of the run {run:.0} N"
+        );
+    }
     // The end pose is the standing pose within 1 deg (the P loops hold the leakage with a small
-    // offset), and the motion followed the reference within 10 deg.
+    // offset), and the motion followed the reference within 10 deg (measured 9.2, the knee).
     for j in ["ankle", "knee", "hip"] {
         let (q, r) = (
             col(&format!("body.{j}.q")),
@@ -167,7 +216,7 @@ fn forces_equal_the_quasi_static_forces_at_rest_and_strokes_stay_inside() {
         assert!((q[last] - r[last]).abs() < 1f64.to_radians());
         assert!(worst < 10f64.to_radians());
     }
-    // Strokes: every rod stays at least 5 mm from both stops.
+    // Strokes: every rod stays at least 5 mm from both stops; pressures reported.
     for n in 1..=3 {
         let ParameterValue::Real(stroke) = param(&decl, &format!("cyl{n}"), "stroke") else {
             panic!()
@@ -176,19 +225,24 @@ fn forces_equal_the_quasi_static_forces_at_rest_and_strokes_stay_inside() {
         let (lo, hi) = x
             .iter()
             .fold((f64::MAX, f64::MIN), |(l, h), v| (l.min(*v), h.max(*v)));
-        let f = col(&format!("cyl{n}.F"));
-        let peak_f = f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let peak_p = col(&format!("cyl{n}.p_A"))
+        let peak_f = (0..=last)
+            .map(|k| forces(k)[n - 1].abs())
+            .fold(0.0f64, f64::max);
+        let p: Vec<f64> = col(&format!("cyl{n}.p_A"))
+            .into_iter()
+            .chain(col(&format!("cyl{n}.p_B")))
+            .collect();
+        let (p_lo, p_hi) = p
             .iter()
-            .chain(col(&format!("cyl{n}.p_B")).iter())
-            .fold(0.0f64, |m, v| m.max(*v));
+            .fold((f64::MAX, f64::MIN), |(l, h), v| (l.min(*v), h.max(*v)));
         println!(
-            "cyl{n}: rod {:.1}..{:.1} mm of {:.0} mm, peak |F| {:.0} N, peak pressure {:.1} bar",
+            "cyl{n}: rod {:.1}..{:.1} mm of {:.0} mm, peak |F| {:.0} N, chamber pressures {:.2}..{:.1} bar",
             lo * 1e3,
             hi * 1e3,
             stroke * 1e3,
             peak_f,
-            peak_p / 1e5
+            p_lo / 1e5,
+            p_hi / 1e5
         );
         assert!(
             lo >= 0.005 && hi <= stroke - 0.005,

@@ -6,8 +6,9 @@ import pytest
 
 from test_trunk_support import fmpy_gauss_seidel, read_csv, rel_diff, exosim
 
-STOP = 3.0
-COMPARED = ["cyl1.F", "cyl2.F", "cyl3.F", "cyl1.p_A", "cyl2.p_B", "body.ankle.q", "body.knee.q", "body.hip.q"]
+STOP = 5.0
+COMPARED = ["cyl1.F", "cyl2.F", "cyl3.F", "cyl1.p_A", "cyl2.p_A", "cyl3.p_A", "cyl1.p_B", "cyl2.p_B", "cyl3.p_B",
+            "cyl1.x", "cyl2.x", "cyl3.x", "body.ankle.q", "body.knee.q", "body.hip.q"]
 
 
 @pytest.fixture(scope="module")
@@ -18,7 +19,7 @@ def system(packed):
 
 
 def test_fmpy_gauss_seidel_loop_reproduces_exosim(exosim_cli, system, tmp_path):
-    """Gauss-Seidel at H = 1 ms for 3 s; order: the body first (its actuator force inputs feed
+    """Gauss-Seidel at H = 1 ms for 5 s; order: the body first (its actuator force inputs feed
     no connected output directly), then the reference body, then each cylinder before its
     controller (the controller's output depends directly on the joint angle and the feed-forward,
     the cylinder's force on its rod position and speed). Every compared signal within 1e-8 of its

@@ -1,8 +1,8 @@
 import math, sys, json
 opts=json.loads(sys.argv[1]) if len(sys.argv)>1 else {}
-K=opts.get("k",-1.0); KFF=opts.get("kFF",0.65); CT=opts.get("ct",1); QN=opts.get("QN",5e-4); FV=opts.get("fv",50.0)
+K=opts.get("k",-0.5); KFF=opts.get("kFF",0.65); CT=opts.get("ct",1); QN=opts.get("QN",5e-4); FV=opts.get("fv",50.0)
 AA=math.pi/4*0.025**2; AB=math.pi/4*(0.025**2-0.012**2)
-F0={"hip":192.025672,"knee":1108.452586,"ankle":-400.465073}
+F0={"hip":45.865401,"knee":1272.419996,"ankle":-608.657106}
 Lmin={"hip":0.181173,"knee":0.182088,"ankle":0.254390}
 Lmax={"hip":0.371103,"knee":0.400000,"ankle":0.305941}
 pB=2.0e6
@@ -34,7 +34,7 @@ def comp(name, model, conns, ps, desc):
         </ssd:ParameterBindings>
       </ssd:Component>'''
 squat={"ankle":25.0,"knee":100.0,"hip":85.0}; stand={"ankle":0.0,"knee":0.0,"hip":16.0}
-common={"bodyMass":80.0,"height":1.75,"segmentTable":3,"legCount":1,
+common={"bodyMass":80.0,"height":1.75,"segmentTable":3,"legCount":1,"HAT.c_given":0.10158,"HAT.I_given":5.6257,
  "kneeAct.upper_x":-0.06,"kneeAct.upper_y":0.25,"kneeAct.lower_x":-0.06,"kneeAct.lower_y":-0.15}
 body=dict(common); ref=dict(common)
 for j in ["ankle","knee","hip"]:
@@ -76,7 +76,7 @@ ssd=f'''<?xml version="1.0" encoding="UTF-8"?>
 <!-- Seed 000: hydraulic lower-limb exoskeleton rising from squat to standing in 1 s. The body's
      joints are free: three HydraulicCylinders (hip, knee, ankle: actuators 1, 2, 3) move it, each
      under a position loop (PidController, P with rate feed-forward) on its joint angle, following a
-     reference body driven by the motion law; the run holds the standing posture for 2 s after the
+     reference body driven by the motion law; the run holds the standing posture for 4 s after the
      1 s rise. Geometry, start pressures and strokes from the squat and standing poses: see
      the README (The exoskeleton systems) and doc/wip/squat_hydraulic/. Attachment points: HumanBody's, scaled with height,
      the knee actuator behind the knee (so its moment arm keeps its sign from 100 deg to 0). Pack
@@ -93,7 +93,7 @@ ssd=f'''<?xml version="1.0" encoding="UTF-8"?>
 {chr(10).join(conn)}
     </ssd:Connections>
   </ssd:System>
-  <ssd:DefaultExperiment startTime="0" stopTime="3"/>
+  <ssd:DefaultExperiment startTime="0" stopTime="5"/>
   <ssd:Annotations>
     <ssc:Annotation type="org.exosim.master">
       <Master algorithm="gauss-seidel" stepSize="1e-3" tolerance="1e-6"/>

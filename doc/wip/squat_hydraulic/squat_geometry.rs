@@ -44,6 +44,8 @@ fn main() {
             .map(|v| v.parse().unwrap())
             .unwrap_or(d)
     };
+    b.hat_c_given = env("HATC", 0.0);
+    b.hat_i_given = env("HATI", 0.0);
     b.knee_act_upper_x = env("KUX", b.knee_act_upper_x);
     b.knee_act_upper_y = env("KUY", b.knee_act_upper_y);
     b.knee_act_lower_x = env("KLX", b.knee_act_lower_x);
