@@ -756,7 +756,8 @@ fn energy_balance_pneumatic_work_in_is_work_out_plus_losses() {
     // P_pn - T_m omega_m must be >= 0 at every sample (no tolerance), and the work the motor
     // turns over must balance the rest,
     //   W_motor = W_out + dE + L_visc + L_gear + L_damp   within 1e-6 of int |T_m omega_m| dt
-    // (measured -8.2e-7, -2.5e-7, -6.3e-8 at H = 4e-5, 2e-5, 1e-5 s: the trapezoid rule's error,
+    // (measured -8.2e-7, -2.5e-7, -6.3e-8 at H = 4e-5, 2e-5, 1e-5 s before the speed-based
+    // efficiency blend, -2.4e-7 at 2e-5 s with it: the trapezoid rule's error,
     // falling like H^1.8-H^2, so the balance itself holds beyond it; integrator tolerance 1e-10),
     // so that W_pn = W_out + dE + L_motor + L_visc + L_gear + L_damp with L_motor = W_pn - W_motor
     // >= 0. The ways to reach those regions are counted (each must be visited).
@@ -918,7 +919,7 @@ fn analytic_jacobian_matches_central_differences() {
     // catalogue and gauge-ratio factors. Central differences (increment 1e-6 of the magnitude,
     // at least 1e-6 of the nominal): 1e-6 relative plus 1e-8 of the row's largest entry.
     // The last point puts port A inside the rounding at twice its free speed (x = 1.99).
-    let points: [[f64; NC]; 5] = [
+    let points: [[f64; NC]; 6] = [
         [
             4.5e5, 1.2e5, 3e5, -2e5, 7.5, 2.2, 31.0, 350.0, 4.6e-4, 25.0, 8.0, 2.0, 0.3, 2.0,
         ],
@@ -933,6 +934,10 @@ fn analytic_jacobian_matches_central_differences() {
         ],
         [
             6.5e5, 0.8e5, 0.0, 0.0, 6.2, 1.3, 3.0, 2090.0, 1e-4, 7.0, 6.5, 0.8, 0.0, 20.0,
+        ],
+        // inside the efficiency blend: w_g = -0.02 rad/s against a positive torque
+        [
+            4.3e5, 1.2e5, 0.0, 0.0, 6.1, 2.1, 1.0, -2.0, 3e-4, 20.0, 6.0, 2.0, 0.1, -0.01,
         ],
     ];
     let variants = [
@@ -1084,5 +1089,52 @@ fn torque_feedback_is_a_first_order_sensor_of_the_output_torque() {
             (d - expected).abs() <= 1e-12 * expected.abs(),
             "{d} vs {expected}"
         );
+    }
+}
+
+#[test]
+fn gear_loss_inside_the_efficiency_blend_stays_above_its_bound() {
+    // Inside the blend (gear speed against the torque in [-omega_eps, 0]) the loss
+    // tau w_g (e - 1) can be negative; it stays above -0.042 |tau| omega_eps (the bound the
+    // README states), and is >= 0 outside the band. 2001 speeds across and beyond the band, both
+    // torque signs, both directions, omega_eps 0.05 and 0.2 rad/s; measured minimum printed.
+    for omega_eps in [0.05, 0.2] {
+        for reverse in [false, true] {
+            let mut m = Pm {
+                omega_eps,
+                reverse_direction: reverse,
+                ..Pm::default()
+            };
+            m.initialize(0.0).unwrap();
+            let mut worst = 0.0f64;
+            for phi in [3e-4, -3e-4] {
+                for i in 0..=2000 {
+                    let w_g = -0.3 + 0.6 * i as f64 / 2000.0;
+                    let mut x = m.point();
+                    x[8] = phi;
+                    x[7] = w_g * N * m.direction();
+                    x[13] = 0.0; // omega_out: the twist rate is w_g
+                    let e = m.eval(x);
+                    let bound = -0.042 * e.tau.abs() * omega_eps;
+                    assert!(
+                        e.p_gear_loss >= bound,
+                        "loss {} W below {bound} at w_g {w_g}, tau {}",
+                        e.p_gear_loss,
+                        e.tau
+                    );
+                    let along = w_g * e.tau.signum();
+                    if along >= 0.0 || along <= -omega_eps {
+                        assert!(
+                            e.p_gear_loss >= -1e-12 * e.tau.abs(),
+                            "{} at {w_g}",
+                            e.p_gear_loss
+                        );
+                    }
+                    worst = worst.min(e.p_gear_loss / (e.tau.abs() * omega_eps));
+                }
+            }
+            println!("omega_eps {omega_eps}, reverse {reverse}: min loss / (|tau| omega_eps) = {worst:.4}");
+            assert!(worst < -0.03, "the bound is near-tight: {worst}");
+        }
     }
 }

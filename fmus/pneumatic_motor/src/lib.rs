@@ -114,7 +114,7 @@ pub fn twist_torque(phi: f64, t: [f64; 5], smoothing: f64) -> (f64, f64) {
     )
 }
 
-/// Number of Jacobian columns: 9 states and 4 inputs.
+/// Number of Jacobian columns: 10 states and 4 inputs.
 pub const NC: usize = 14;
 
 /// The arithmetic the equations are written in: `f64` to evaluate, [`Dual`] to differentiate.
@@ -507,7 +507,10 @@ pub struct PneumaticMotor {
         description = "Harmonic-drive ratio (wave generator to output), z_F/(z_C - z_F)"
     )]
     pub ratio: f64,
-    /// Output turns against the motor.
+    /// Output turns against the motor, as the usual arrangement (circular spline fixed, wave
+    /// generator in, flexspline out) does. Off by default so that with a port-A torque and
+    /// positive speeds the output's signs are the motor's; a system sets it for its mounting (seed
+    /// 004's units use it so that port A gives extension).
     #[var(
         name = "reverseDirection",
         causality = "parameter",
@@ -541,10 +544,11 @@ pub struct PneumaticMotor {
     /// follows the direction of the power flow: forward while the gear turns along the torque it
     /// passes, back-driven against it, blended over `omega_eps` of speed against the torque (stall
     /// counts as forward). Inside the band the gear damps the rotor with up to
-    /// `|tau| (1/eta_forward - eta_back) 1.5/(omega_eps N^2)` (a regularised friction lock). The
-    /// blend depends on the speed alone, so the stiffness the rotor sees stays K e/N^2 (blended by
-    /// the gear power, as before, it fell by up to half inside the band and pulled the flexspline
-    /// mode down into a torque loop's range).
+    /// `|tau| (1/eta_forward - eta_back) 1.5/(omega_eps N^2)` (a regularised friction lock), and
+    /// its loss may fall below 0 by at most `0.042 |tau| omega_eps` (any continuous blend that
+    /// counts stall as forward is somewhere not passive). The blend depends on the speed alone,
+    /// so the stiffness the rotor sees stays K e/N^2 (blended by the gear power, as before, it
+    /// fell by up to half inside the band and pulled the flexspline mode into a torque loop).
     #[var(
         name = "omega_eps",
         causality = "parameter",
@@ -1142,8 +1146,8 @@ impl Model for PneumaticMotor {
     };
 
     /// ESDIRK34 (`cargo bench --bench cs_step -- pneumatic`, valves modulating and the body
-    /// moving the shaft): 18.5 internal steps and 62 us per 1 ms step, against 47.7 steps and
-    /// 54 us for BDF and 72 steps and 104 us for TR-BDF2. BDF's 13 % is kept for when its accuracy
+    /// moving the shaft): 18.0 internal steps and 34.9 us per 1 ms step, against 47.6 steps and
+    /// 32.1 us for BDF and 70 steps and 66 us for TR-BDF2. BDF's 8 % is kept for when its accuracy
     /// on this model has been measured; the fmpy cross-check passes with ESDIRK34.
     const INTEGRATOR: Method = Method::Esdirk34;
 
