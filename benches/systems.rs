@@ -4,10 +4,15 @@
 //! timed runs, best of 3, on the packed system (`exosim pack` first): load, initialise and run
 //! 8 s of trunk_support with Gauss-Seidel, recording the seven compared signals.
 //!
+//! The same for squat_hydraulic (5 s, the .ssd's iterative scheme and Gauss-Seidel at 1 ms)
+//! beside its monolithic reference (ESDIRK34 at rtol 1e-9, restarted every 1 ms).
+//!
 //! Run: `cargo bench --bench systems`.
 
 #[path = "../tests/common/trunk_support.rs"]
 mod monolithic;
+#[path = "../tests/common/squat_hydraulic.rs"]
+mod squat;
 
 use std::path::Path;
 use std::time::Instant;
@@ -82,5 +87,42 @@ fn main() {
         ("monolithic, RK4 1e-4 s", coarse),
     ] {
         println!("| {label} | {:.3} s | {:.4} | {:.2} |", t, t / STOP, t / gs);
+    }
+
+    let ssp = root.join("dist/squat_hydraulic.ssp");
+    let stop = 5.0;
+    let names: Vec<String> = squat::SIGNALS.iter().map(|s| s.to_string()).collect();
+    let cosim = |algorithm: Algorithm| {
+        best(|| {
+            let mut system = master::load(&ssp, &SystemOptions::default()).unwrap();
+            system.settings.algorithm = algorithm;
+            system.settings.stop_time = stop;
+            system.record(&names).unwrap();
+            let mut rec = Recorder::default();
+            system.run(&mut [&mut rec]).unwrap();
+            assert_eq!(rec.time.len(), 5001);
+        })
+    };
+    let iterative = cosim(Algorithm::parse("iterative").unwrap());
+    let gs = cosim(Algorithm::GaussSeidel);
+    let ssd = root.join("systems/squat_hydraulic.ssd");
+    let reference = best(|| {
+        let (t, _) = squat::Squat::new(&ssd).run_stiff(stop, 1e-3, 1e-9);
+        assert_eq!(t.len(), 5001);
+    });
+    println!();
+    println!("| squat_hydraulic, 5 s simulated | wall time | real-time factor (wall/simulated) | ratio to iterative |");
+    println!("|---|---:|---:|---:|");
+    for (label, t) in [
+        ("exosim, iterative, H = 1 ms (8 FMUs)", iterative),
+        ("exosim, Gauss-Seidel, H = 1 ms", gs),
+        ("monolithic reference, ESDIRK34 rtol 1e-9", reference),
+    ] {
+        println!(
+            "| {label} | {:.3} s | {:.4} | {:.2} |",
+            t,
+            t / stop,
+            t / iterative
+        );
     }
 }

@@ -250,3 +250,61 @@ fn forces_equal_the_quasi_static_forces_at_rest_and_strokes_stay_inside() {
         );
     }
 }
+
+#[path = "common/squat_hydraulic.rs"]
+mod monolithic;
+
+/// Largest |a - b| over the common grid relative to b's range, per signal.
+fn errors(a: &[Vec<f64>], b: &[Vec<f64>]) -> Vec<f64> {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| {
+            let (lo, hi) = y
+                .iter()
+                .fold((f64::MAX, f64::MIN), |(l, h), v| (l.min(*v), h.max(*v)));
+            x.iter()
+                .zip(y)
+                .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()))
+                / (hi - lo)
+        })
+        .collect()
+}
+
+#[test]
+fn the_iterative_scheme_at_1ms_matches_the_monolithic_reference_within_1_percent() {
+    // The .ssd's algorithm, iterative at H = 1 ms, against the monolithic model (ESDIRK34 at
+    // rtol 1e-9, converged to 1e-4 of each range against rtol 1e-7) over the rise and the first
+    // second of standing: each actuator force within 1 % of its range (measured 0.92 % at most;
+    // Gauss-Seidel gives 1.9 %, Jacobi is unstable at 1 ms: examples/squat_hydraulic_accuracy.rs).
+    use monolithic::{Squat, SIGNALS};
+    let ssd = root().join("systems/squat_hydraulic.ssd");
+    let stop = 2.0;
+    let columns = |rows: &[[f64; 9]]| -> Vec<Vec<f64>> {
+        (0..9)
+            .map(|k| rows.iter().map(|r| r[k]).collect())
+            .collect()
+    };
+    let (t_ref, fine) = Squat::new(&ssd).run_stiff(stop, 1e-3, 1e-9);
+    let (_, coarse) = Squat::new(&ssd).run_stiff(stop, 1e-3, 1e-7);
+    let (fine, coarse) = (columns(&fine), columns(&coarse));
+    let conv = errors(&coarse, &fine);
+    println!("reference ESDIRK34 rtol 1e-7 vs 1e-9: {conv:?}");
+    assert!(conv.iter().all(|&e| e <= 1e-4), "{conv:?}");
+    let mut system = master::load(&packed_system(), &SystemOptions::default()).unwrap();
+    assert_eq!(system.settings.algorithm.name(), "iterative");
+    system.settings.stop_time = stop;
+    let names: Vec<String> = SIGNALS.iter().map(|s| s.to_string()).collect();
+    system.record(&names).unwrap();
+    let mut rec = Recorder::default();
+    system.run(&mut [&mut rec]).unwrap();
+    assert_eq!(rec.time.len(), t_ref.len());
+    let cosim: Vec<Vec<f64>> = names.iter().map(|n| rec.column(n).unwrap()).collect();
+    let err = errors(&cosim, &fine);
+    for (name, e) in SIGNALS.iter().zip(&err) {
+        println!(
+            "Gauss-Seidel H = 1 ms vs monolithic, {name}: {:.3} % of its range",
+            100.0 * e
+        );
+    }
+    assert!(err[..3].iter().all(|&e| e <= 0.01), "forces: {err:?}");
+}

@@ -19,13 +19,15 @@ def system(packed):
 
 
 def test_fmpy_gauss_seidel_loop_reproduces_exosim(exosim_cli, system, tmp_path):
-    """Gauss-Seidel at H = 1 ms for 5 s; order: the body first (its actuator force inputs feed
+    """Gauss-Seidel (the .ssd recommends the iterative scheme; Gauss-Seidel is what the loop below
+    writes out) at H = 1 ms for 5 s; order: the body first (its actuator force inputs feed
     no connected output directly), then the reference body, then each cylinder before its
     controller (the controller's output depends directly on the joint angle and the feed-forward,
     the cylinder's force on its rod position and speed). Every compared signal within 1e-8 of its
     range (measured 0: the same binaries, the same calls)."""
     out = tmp_path / "gs.csv"
-    p = exosim(exosim_cli, "run", system, "--vars", ",".join(COMPARED), "--output", out)
+    p = exosim(exosim_cli, "run", system, "--algorithm", "gauss-seidel", "--vars", ",".join(COMPARED),
+               "--output", out)
     order = ["body", "reference", "cyl1", "pid1", "cyl2", "pid2", "cyl3", "pid3"]
     assert f"order {' -> '.join(order)}" in p.stderr, p.stderr
     e = read_csv(out)

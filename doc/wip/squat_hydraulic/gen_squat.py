@@ -96,7 +96,7 @@ ssd=f'''<?xml version="1.0" encoding="UTF-8"?>
   <ssd:DefaultExperiment startTime="0" stopTime="5"/>
   <ssd:Annotations>
     <ssc:Annotation type="org.exosim.master">
-      <Master algorithm="gauss-seidel" stepSize="1e-3" tolerance="1e-6"/>
+      <Master algorithm="iterative" stepSize="1e-3" tolerance="1e-6"/>
     </ssc:Annotation>
   </ssd:Annotations>
 </ssd:SystemStructureDescription>
