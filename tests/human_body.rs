@@ -758,3 +758,112 @@ fn second_rotary_inputs_add_to_the_first() {
         );
     }
 }
+
+#[test]
+fn actuator_force_components_and_joint_reactions_balance() {
+    // A moving body with all joints free and all three actuators pushing or pulling:
+    // (1) each actuator's (Fx, Fy) has magnitude |F| and its moment about its joint on the upper
+    //     segment, r_y Fx - r_x Fy with r the upper attachment in world coordinates, equals the
+    //     joint torque it gives, F arm (times -1 at the knee, whose flexion turns the thigh back);
+    // (2) the ground reaction equals the ankle reaction plus the ankle actuator's force plus the
+    //     feet's weight (the feet are static): GRF = R_ankle + F_ankle + (0, m_feet g);
+    // (3) at rest (all speeds and accelerations 0), R_ankle + F_ankle = the chain's weight.
+    // Tolerance 1e-9 relative to the body weight.
+    use exosim::model::ModelInterface;
+    use human_body::{to_world, Chain};
+    let mut m = Body::default();
+    (m.ankle_mode, m.knee_mode, m.hip_mode) =
+        (joint_mode::FREE, joint_mode::FREE, joint_mode::FREE);
+    (m.ankle_q0, m.knee_q0, m.hip_q0) = (0.2, 0.9, 0.7);
+    m.validate().unwrap();
+    m.initialize(0.0).unwrap();
+    let weight = m.body_mass * m.g;
+    let mut x = vec![0.0; Body::N_STATES];
+    m.get_states(&mut x);
+    for (i, v) in [0.3, -1.2, 0.8].iter().enumerate() {
+        x[2 * i + 1] = *v; // speeds (state order: q_free, w_free per joint)
+    }
+    m.set_states(&x);
+    (m.hip_act_force, m.knee_act_force, m.ankle_act_force) = (800.0, -1500.0, 600.0);
+    m.calculate(0.0);
+    let q = [m.ankle_q, m.knee_q, m.hip_q];
+    let phi = Chain::absolute(&q);
+    let s = m.height / 1.75;
+    let acts = [
+        (
+            [m.hip_act_upper_x, m.hip_act_upper_y],
+            [m.hip_act_lower_x, m.hip_act_lower_y],
+            2,
+            1.0,
+            m.hip_act_force,
+            m.hip_act_arm,
+            [m.hip_act_fx, m.hip_act_fy],
+        ),
+        (
+            [m.knee_act_upper_x, m.knee_act_upper_y],
+            [m.knee_act_lower_x, m.knee_act_lower_y],
+            1,
+            -1.0,
+            m.knee_act_force,
+            m.knee_act_arm,
+            [m.knee_act_fx, m.knee_act_fy],
+        ),
+        (
+            [m.ankle_act_upper_x, m.ankle_act_upper_y],
+            [m.ankle_act_lower_x, m.ankle_act_lower_y],
+            0,
+            1.0,
+            m.ankle_act_force,
+            m.ankle_act_arm,
+            [m.ankle_act_fx, m.ankle_act_fy],
+        ),
+    ];
+    for (up, low, j, sign, force, arm, fxy) in acts {
+        let (up, _low) = ([up[0] * s, up[1] * s], [low[0] * s, low[1] * s]);
+        assert!((fxy[0].hypot(fxy[1]) - force.abs()).abs() <= 1e-9 * weight);
+        let r = to_world(up, phi[j]);
+        let moment = r[1] * fxy[0] - r[0] * fxy[1];
+        assert!(
+            (moment - sign * force * arm).abs() <= 1e-9 * weight,
+            "joint {j}: moment {moment} vs F arm {}",
+            sign * force * arm
+        );
+    }
+    let feet = m.grf_y - m.ankle_ry - m.ankle_act_fy;
+    assert!((m.grf_x - m.ankle_rx - m.ankle_act_fx).abs() <= 1e-9 * weight);
+    assert!(feet > 0.0 && feet < 0.05 * weight, "feet weight {feet} N");
+    // The feet's weight from the dynamics' own totals: GRF at rest minus the chain's weight.
+    let mut r = m.clone();
+    let mut y = x.clone();
+    for i in 0..3 {
+        y[2 * i + 1] = 0.0;
+    }
+    r.set_states(&y);
+    (r.hip_act_force, r.knee_act_force, r.ankle_act_force) = (0.0, 0.0, 0.0);
+    // at rest with no actuator the joints accelerate; use driven joints held at q instead
+    (r.ankle_mode, r.knee_mode, r.hip_mode) =
+        (joint_mode::DRIVEN, joint_mode::DRIVEN, joint_mode::DRIVEN);
+    (r.ankle_law, r.knee_law, r.hip_law) =
+        (motion_law::INPUT, motion_law::INPUT, motion_law::INPUT);
+    (r.ankle_q_in, r.knee_q_in, r.hip_q_in) = (q[0], q[1], q[2]);
+    (r.ankle_w_in, r.knee_w_in, r.hip_w_in) = (0.0, 0.0, 0.0);
+    (r.ankle_a_in, r.knee_a_in, r.hip_a_in) = (0.0, 0.0, 0.0);
+    (r.hip_act_force, r.knee_act_force, r.ankle_act_force) = (300.0, -200.0, 100.0);
+    r.calculate(0.0);
+    let chain_weight = r.grf_y - feet;
+    assert!(
+        (r.ankle_ry + r.ankle_act_fy - chain_weight).abs() <= 1e-9 * weight,
+        "{} + {} vs {chain_weight}",
+        r.ankle_ry,
+        r.ankle_act_fy
+    );
+    assert!((r.ankle_rx + r.ankle_act_fx).abs() <= 1e-9 * weight);
+    // and the HAT alone at rest: R_hip + F_hip = its weight, straight up
+    let hat = r.hip_ry + r.hip_act_fy;
+    let hat_weight = (r.hat_m + r.hat_m_exo) * r.g;
+    assert!(
+        (hat - hat_weight).abs() <= 1e-9 * weight,
+        "{hat} vs {hat_weight}"
+    );
+    assert!((r.hip_rx + r.hip_act_fx).abs() <= 1e-9 * weight);
+}

@@ -246,6 +246,27 @@ pub fn actuator_geometry(p_up: [f64; 2], p_low: [f64; 2], delta: f64) -> (f64, f
     (length, arm)
 }
 
+/// Unit vector from the lower attachment point to the upper one, in the lower segment's frame
+/// (as [`actuator_geometry`]); [0, 0] when the points coincide.
+pub fn actuator_direction(p_up: [f64; 2], p_low: [f64; 2], delta: f64) -> [f64; 2] {
+    let (s, c) = delta.sin_cos();
+    let up = [c * p_up[0] + s * p_up[1], -s * p_up[0] + c * p_up[1]];
+    let d = [up[0] - p_low[0], up[1] - p_low[1]];
+    let length = d[0].hypot(d[1]);
+    if length > 1e-12 {
+        [d[0] / length, d[1] / length]
+    } else {
+        [0.0, 0.0]
+    }
+}
+
+/// A vector given in the frame of a segment at absolute angle `phi` (forward of vertical) in world
+/// coordinates (x forward, y up).
+pub fn to_world(v: [f64; 2], phi: f64) -> [f64; 2] {
+    let (s, c) = phi.sin_cos();
+    [c * v[0] + s * v[1], -s * v[0] + c * v[1]]
+}
+
 /// Mass, COM (from the chain-proximal joint: ankle, knee, hip) and inertia of the three moving
 /// segments as the dynamics use them (legs multiplied by `legCount`, extra masses added).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -326,6 +347,30 @@ impl Chain {
             c: t.transpose() * c_abs,
             g: t.transpose() * g_abs,
         }
+    }
+
+    /// World accelerations of the three segments' COMs (shank, thigh, HAT) at joint angles,
+    /// speeds and accelerations `q, w, a` [m/s^2].
+    pub fn com_accelerations(&self, q: &[f64; 3], w: &[f64; 3], a: &[f64; 3]) -> [[f64; 2]; 3] {
+        let phi = Self::absolute(q);
+        let dphi = Self::absolute(w);
+        let ddphi = Self::absolute(a);
+        let mut joint_a = [0.0; 2];
+        let mut out = [[0.0; 2]; 3];
+        for s in 0..3 {
+            let (sn, cs) = phi[s].sin_cos();
+            let (u, n) = ([sn, cs], [cs, -sn]);
+            let acc = |r: f64| {
+                [
+                    r * (ddphi[s] * n[0] - dphi[s] * dphi[s] * u[0]),
+                    r * (ddphi[s] * n[1] - dphi[s] * dphi[s] * u[1]),
+                ]
+            };
+            let (ac, al) = (acc(self.c[s]), acc(self.l[s]));
+            out[s] = [joint_a[0] + ac[0], joint_a[1] + ac[1]];
+            joint_a = [joint_a[0] + al[0], joint_a[1] + al[1]];
+        }
+        out
     }
 
     /// COM of the whole body and the ground reaction force on the feet at joint angles, speeds
@@ -1628,6 +1673,102 @@ pub struct HumanBody {
         description = "Ground reaction force on the feet, vertical component (body weight when static)"
     )]
     pub grf_y: f64,
+    /// Forward component of the hip actuator's force on its upper attachment [N].
+    #[var(
+        name = "hipAct.Fx",
+        causality = "output",
+        unit = "N",
+        description = "Forward (world x) component of the hip actuator's force on its upper attachment point (F along the line from the lower point)"
+    )]
+    pub hip_act_fx: f64,
+    /// Vertical component of the hip actuator's force on its upper attachment [N].
+    #[var(
+        name = "hipAct.Fy",
+        causality = "output",
+        unit = "N",
+        description = "Vertical (world y) component of the hip actuator's force on its upper attachment point (F along the line from the lower point)"
+    )]
+    pub hip_act_fy: f64,
+    /// Forward component of the knee actuator's force on its upper attachment [N].
+    #[var(
+        name = "kneeAct.Fx",
+        causality = "output",
+        unit = "N",
+        description = "Forward (world x) component of the knee actuator's force on its upper attachment point (F along the line from the lower point)"
+    )]
+    pub knee_act_fx: f64,
+    /// Vertical component of the knee actuator's force on its upper attachment [N].
+    #[var(
+        name = "kneeAct.Fy",
+        causality = "output",
+        unit = "N",
+        description = "Vertical (world y) component of the knee actuator's force on its upper attachment point (F along the line from the lower point)"
+    )]
+    pub knee_act_fy: f64,
+    /// Forward component of the ankle actuator's force on its upper attachment [N].
+    #[var(
+        name = "ankleAct.Fx",
+        causality = "output",
+        unit = "N",
+        description = "Forward (world x) component of the ankle actuator's force on its upper attachment point (F along the line from the lower point)"
+    )]
+    pub ankle_act_fx: f64,
+    /// Vertical component of the ankle actuator's force on its upper attachment [N].
+    #[var(
+        name = "ankleAct.Fy",
+        causality = "output",
+        unit = "N",
+        description = "Vertical (world y) component of the ankle actuator's force on its upper attachment point (F along the line from the lower point)"
+    )]
+    pub ankle_act_fy: f64,
+    /// Forward component of the joint reaction at the hip: force of the thigh on the HAT [N].
+    #[var(
+        name = "hip.Rx",
+        causality = "output",
+        unit = "N",
+        description = "Joint reaction at the hip, forward (world x) component: force of the thigh on the HAT (actuator forces not included)"
+    )]
+    pub hip_rx: f64,
+    /// Vertical component of the joint reaction at the hip: force of the thigh on the HAT [N].
+    #[var(
+        name = "hip.Ry",
+        causality = "output",
+        unit = "N",
+        description = "Joint reaction at the hip, vertical (world y) component: force of the thigh on the HAT (actuator forces not included)"
+    )]
+    pub hip_ry: f64,
+    /// Forward component of the joint reaction at the knee: force of the shank on the thigh [N].
+    #[var(
+        name = "knee.Rx",
+        causality = "output",
+        unit = "N",
+        description = "Joint reaction at the knee, forward (world x) component: force of the shank on the thigh (actuator forces not included)"
+    )]
+    pub knee_rx: f64,
+    /// Vertical component of the joint reaction at the knee: force of the shank on the thigh [N].
+    #[var(
+        name = "knee.Ry",
+        causality = "output",
+        unit = "N",
+        description = "Joint reaction at the knee, vertical (world y) component: force of the shank on the thigh (actuator forces not included)"
+    )]
+    pub knee_ry: f64,
+    /// Forward component of the joint reaction at the ankle: force of the feet on the shank [N].
+    #[var(
+        name = "ankle.Rx",
+        causality = "output",
+        unit = "N",
+        description = "Joint reaction at the ankle, forward (world x) component: force of the feet on the shank (actuator forces not included)"
+    )]
+    pub ankle_rx: f64,
+    /// Vertical component of the joint reaction at the ankle: force of the feet on the shank [N].
+    #[var(
+        name = "ankle.Ry",
+        causality = "output",
+        unit = "N",
+        description = "Joint reaction at the ankle, vertical (world y) component: force of the feet on the shank (actuator forces not included)"
+    )]
+    pub ankle_ry: f64,
     /// The segment values the dynamics use (set at initialization).
     chain: Chain,
 }
@@ -2091,6 +2232,34 @@ impl Model for HumanBody {
             [self.com_x, self.com_y] = com;
             [self.grf_x, self.grf_y] = grf;
         }
+        // Actuator forces on their upper points, world frame (hip, knee, ankle).
+        let phi = Chain::absolute(&e.q);
+        let mut f = [[0.0; 2]; 3];
+        for (k, act) in self.actuators().iter().enumerate() {
+            let j = act.joint;
+            let lower = if j == 0 { 0.0 } else { phi[j - 1] };
+            let d = to_world(
+                actuator_direction(act.up, act.low, act.sign * e.q[j]),
+                lower,
+            );
+            f[k] = [act.force * d[0], act.force * d[1]];
+        }
+        [self.hip_act_fx, self.hip_act_fy] = f[0];
+        [self.knee_act_fx, self.knee_act_fy] = f[1];
+        [self.ankle_act_fx, self.ankle_act_fy] = f[2];
+        // Joint reactions from Newton's law per segment, HAT down: m (a + g) = sum of forces.
+        let acc = self.chain.com_accelerations(&e.q, &e.w, &e.a);
+        let (m, g) = (self.chain.m, self.chain.g);
+        let total = |s: usize, k: usize| m[s] * (acc[s][k] + if k == 1 { g } else { 0.0 });
+        let (mut hip, mut knee, mut ankle) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+        for k in 0..2 {
+            hip[k] = total(2, k) - f[0][k];
+            knee[k] = total(1, k) + hip[k] + f[0][k] - f[1][k];
+            ankle[k] = total(0, k) + knee[k] + f[1][k] - f[2][k];
+        }
+        [self.hip_rx, self.hip_ry] = hip;
+        [self.knee_rx, self.knee_ry] = knee;
+        [self.ankle_rx, self.ankle_ry] = ankle;
     }
 }
 
