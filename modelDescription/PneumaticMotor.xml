@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMotor" guid="{862ebfe7-3a77-40d6-c77c-71a42d3c3e83}" description="Actuation unit of seed 004: two proportional pressure valves (0-10 V -&gt; 0-6 bar, first- or second-order pressure response, zero-point suppression, optional hysteresis) feeding a reversible vane air motor (linear torque-speed line scaled by catalogue pressure correction factors, air consumption, rotor inertia), driving the output shaft through a harmonic drive (ratio, forward/back-driven efficiency, three-segment stiffness with damping). Force-element causality: inputs valve voltages and output-shaft angle and speed; output shaft torque." generationTool="exosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMotor" guid="{08820ba6-46ab-ba9b-bd75-02ad4ca82b32}" description="Actuation unit of seed 004: two proportional pressure valves (0-10 V -&gt; 0-6 bar, first- or second-order pressure response, zero-point suppression, optional hysteresis) feeding a reversible vane air motor (linear torque-speed line scaled by catalogue pressure correction factors, air consumption, rotor inertia), driving the output shaft through a harmonic drive (ratio, forward/back-driven efficiency, three-segment stiffness with damping). Force-element causality: inputs valve voltages and output-shaft angle and speed; output shaft torque." generationTool="exosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PneumaticMotor" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <CoSimulation modelIdentifier="PneumaticMotor" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
@@ -49,6 +49,14 @@
     </Unit>
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+      <DisplayUnit name="cm3" factor="1000000"/>
+      <DisplayUnit name="L" factor="1000"/>
+    </Unit>
+    <Unit name="m3/rad">
+      <BaseUnit m="3" rad="-1"/>
     </Unit>
     <Unit name="m3/s">
       <BaseUnit m="3" s="-1"/>
@@ -210,193 +218,205 @@
       <Real unit="1/s" start="0" min="0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="f_sensor" valueReference="30" description="Bandwidth of the torque feedback tau_FB (first-order sensor and filter; assumed: 10 Hz keeps a torque loop clear of the 92 Hz flexspline mode)" causality="parameter" variability="fixed">
-      <Real unit="Hz" start="10" min="0.001"/>
+    <ScalarVariable name="displacement" valueReference="30" description="Volume the vanes sweep per radian (default T_stall/p_ref of the default motor: an ideal motor&apos;s stall torque per pressure); used with hold" causality="parameter" variability="fixed">
+      <Real unit="m3/rad" start="1.2127e-6" min="0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="p_A_start" valueReference="31" description="Initial pressure at port A" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="bar" start="0"/>
+    <ScalarVariable name="V_port" valueReference="31" description="Air volume trapped per port (motor chamber and hose to the blocked valve) when hold is on (assumed 20 cm3)" causality="parameter" variability="fixed">
+      <Real unit="m3" displayUnit="cm3" start="2e-5" min="1e-9"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="p_B_start" valueReference="32" description="Initial pressure at port B" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="bar" start="0"/>
+    <ScalarVariable name="f_sensor" valueReference="32" description="Bandwidth of the torque feedback tau_FB (first-order sensor and filter; assumed: 10 Hz keeps a torque loop clear of the 92 Hz flexspline mode)" causality="parameter" variability="fixed">
+      <Real unit="Hz" start="10" min="0.001"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="phi_start" valueReference="33" description="Initial flexspline twist; the rotor starts at s N (theta_out + phi_start)" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="p_A_start" valueReference="33" description="Initial pressure at port A" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="bar" start="0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="u_A" valueReference="34" description="Voltage of valve A (port A: drives the motor forward)" causality="input" variability="continuous">
-      <Real unit="V" start="0" min="0" max="10"/>
+    <ScalarVariable name="p_B_start" valueReference="34" description="Initial pressure at port B" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="bar" start="0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="u_B" valueReference="35" description="Voltage of valve B (port B: drives the motor backward; both ports equally pressurised: no torque at rest, only a damper when moved)" causality="input" variability="continuous">
-      <Real unit="V" start="0" min="0" max="10"/>
-    </ScalarVariable>
-    <!-- index 37 -->
-    <ScalarVariable name="theta_out" valueReference="36" description="Output-shaft angle from the body (sets the initial twist; used further only with k_correction)" causality="input" variability="continuous">
+    <ScalarVariable name="phi_start" valueReference="35" description="Initial flexspline twist; the rotor starts at s N (theta_out + phi_start)" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="u_A" valueReference="36" description="Voltage of valve A (port A: drives the motor forward)" causality="input" variability="continuous">
+      <Real unit="V" start="0" min="0" max="10"/>
+    </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="omega_out" valueReference="37" description="Output-shaft speed from the body (must be der(theta_out))" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" start="0"/>
+    <ScalarVariable name="u_B" valueReference="37" description="Voltage of valve B (port B: drives the motor backward; both ports equally pressurised: no torque at rest, only a damper when moved; with hold they lock)" causality="input" variability="continuous">
+      <Real unit="V" start="0" min="0" max="10"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="p_A" valueReference="38" description="Pressure at motor port A (valve A output, gauge)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar" nominal="100000"/>
+    <ScalarVariable name="hold" valueReference="38" description="Both ports shut off from their valves (exhaust blocked): the air is trapped and compressed or expanded isothermally by the vanes, so the motor holds against a load like an air spring (seed 004 holds the trunk this way); no air is consumed" causality="input" variability="discrete">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="p_B" valueReference="39" description="Pressure at motor port B (valve B output, gauge)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar" nominal="100000"/>
+    <ScalarVariable name="theta_out" valueReference="39" description="Output-shaft angle from the body (sets the initial twist; used further only with k_correction)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="r_A" valueReference="40" description="Rate of p_A (second-order valve)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa/s" nominal="1000000"/>
+    <ScalarVariable name="omega_out" valueReference="40" description="Output-shaft speed from the body (must be der(theta_out))" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="r_B" valueReference="41" description="Rate of p_B (second-order valve)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa/s" nominal="1000000"/>
+    <ScalarVariable name="p_A" valueReference="41" description="Pressure at motor port A (valve A output, gauge)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar" nominal="100000"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="uh_A" valueReference="42" description="Voltage after the hysteresis play of valve A" causality="local" variability="continuous" initial="calculated">
-      <Real unit="V" nominal="1"/>
+    <ScalarVariable name="p_B" valueReference="42" description="Pressure at motor port B (valve B output, gauge)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar" nominal="100000"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="uh_B" valueReference="43" description="Voltage after the hysteresis play of valve B" causality="local" variability="continuous" initial="calculated">
-      <Real unit="V" nominal="1"/>
+    <ScalarVariable name="r_A" valueReference="43" description="Rate of p_A (second-order valve)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" nominal="1000000"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="theta_m" valueReference="44" description="Rotor (wave generator) angle" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad" nominal="100"/>
+    <ScalarVariable name="r_B" valueReference="44" description="Rate of p_B (second-order valve)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" nominal="1000000"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="omega_m" valueReference="45" description="Motor (rotor) speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm" nominal="100"/>
+    <ScalarVariable name="uh_A" valueReference="45" description="Voltage after the hysteresis play of valve A" causality="local" variability="continuous" initial="calculated">
+      <Real unit="V" nominal="1"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="phi" valueReference="46" description="Flexspline twist s theta_m/N - theta_out, output side" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" nominal="0.001"/>
+    <ScalarVariable name="uh_B" valueReference="46" description="Voltage after the hysteresis play of valve B" causality="local" variability="continuous" initial="calculated">
+      <Real unit="V" nominal="1"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="tau_FB" valueReference="47" description="Torque feedback: tau through the first-order torque sensor of bandwidth f_sensor (starts at tau)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" nominal="10"/>
+    <ScalarVariable name="theta_m" valueReference="47" description="Rotor (wave generator) angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="100"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="tau" valueReference="48" description="Torque on the output shaft, positive along theta_out: K(phi) + c der(phi)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="omega_m" valueReference="48" description="Motor (rotor) speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm" nominal="100"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="tau_m" valueReference="49" description="Air-motor torque on the rotor: torque-speed line of port A minus that of port B, each saturating beyond -1 and 2 free speeds" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="phi" valueReference="49" description="Flexspline twist s theta_m/N - theta_out, output side" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="Q_air" valueReference="50" description="Air consumption of both ports, free air (NL/min at atmospheric pressure): f_Q(p) Q_stall at stall up to f_Q(p) Q_free at and beyond free speed, per port" causality="output" variability="continuous">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="tau_FB" valueReference="50" description="Torque feedback: tau through the first-order torque sensor of bandwidth f_sensor (starts at tau)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="10"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="P_mech" valueReference="51" description="Mechanical power delivered to the output shaft, tau omega_out" causality="output" variability="continuous">
-      <Real unit="W"/>
+    <ScalarVariable name="tau" valueReference="51" description="Torque on the output shaft, positive along theta_out: K(phi) + c der(phi)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="P_pn" valueReference="52" description="Pneumatic power in: isothermal power of the consumed air, p_atm Q ln(1 + p/p_atm) per port" causality="output" variability="continuous">
-      <Real unit="W"/>
+    <ScalarVariable name="tau_m" valueReference="52" description="Air-motor torque on the rotor: torque-speed line of port A minus that of port B, each saturating beyond -1 and 2 free speeds" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="der(p_A)" valueReference="53" description="time derivative of p_A" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="39"/>
+    <ScalarVariable name="Q_air" valueReference="53" description="Air consumption of both ports, free air (NL/min at atmospheric pressure): f_Q(p) Q_stall at stall up to f_Q(p) Q_free at and beyond free speed, per port" causality="output" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="der(p_B)" valueReference="54" description="time derivative of p_B" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="40"/>
+    <ScalarVariable name="P_mech" valueReference="54" description="Mechanical power delivered to the output shaft, tau omega_out" causality="output" variability="continuous">
+      <Real unit="W"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="der(r_A)" valueReference="55" description="time derivative of r_A" causality="local" variability="continuous">
-      <Real unit="Pa/s2" derivative="41"/>
+    <ScalarVariable name="P_pn" valueReference="55" description="Pneumatic power in: isothermal power of the consumed air, p_atm Q ln(1 + p/p_atm) per port" causality="output" variability="continuous">
+      <Real unit="W"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="der(r_B)" valueReference="56" description="time derivative of r_B" causality="local" variability="continuous">
-      <Real unit="Pa/s2" derivative="42"/>
+    <ScalarVariable name="der(p_A)" valueReference="56" description="time derivative of p_A" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="42"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="der(uh_A)" valueReference="57" description="time derivative of uh_A" causality="local" variability="continuous">
-      <Real unit="V/s" derivative="43"/>
+    <ScalarVariable name="der(p_B)" valueReference="57" description="time derivative of p_B" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="43"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="der(uh_B)" valueReference="58" description="time derivative of uh_B" causality="local" variability="continuous">
-      <Real unit="V/s" derivative="44"/>
+    <ScalarVariable name="der(r_A)" valueReference="58" description="time derivative of r_A" causality="local" variability="continuous">
+      <Real unit="Pa/s2" derivative="44"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="der(theta_m)" valueReference="59" description="time derivative of theta_m" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="45"/>
+    <ScalarVariable name="der(r_B)" valueReference="59" description="time derivative of r_B" causality="local" variability="continuous">
+      <Real unit="Pa/s2" derivative="45"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="der(omega_m)" valueReference="60" description="time derivative of omega_m" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="46"/>
+    <ScalarVariable name="der(uh_A)" valueReference="60" description="time derivative of uh_A" causality="local" variability="continuous">
+      <Real unit="V/s" derivative="46"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="der(phi)" valueReference="61" description="time derivative of phi" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="47"/>
+    <ScalarVariable name="der(uh_B)" valueReference="61" description="time derivative of uh_B" causality="local" variability="continuous">
+      <Real unit="V/s" derivative="47"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="der(tau_FB)" valueReference="62" description="time derivative of tau_FB" causality="local" variability="continuous">
-      <Real unit="N.m/s" derivative="48"/>
+    <ScalarVariable name="der(theta_m)" valueReference="62" description="time derivative of theta_m" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="48"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="solver.relativeTolerance" valueReference="63" description="Relative tolerance of the internal integrator (Co-Simulation only); a tighter tolerance from fmi2SetupExperiment takes precedence" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="der(omega_m)" valueReference="63" description="time derivative of omega_m" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="49"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="der(phi)" valueReference="64" description="time derivative of phi" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="50"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="der(tau_FB)" valueReference="65" description="time derivative of tau_FB" causality="local" variability="continuous">
+      <Real unit="N.m/s" derivative="51"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="solver.relativeTolerance" valueReference="66" description="Relative tolerance of the internal integrator (Co-Simulation only); a tighter tolerance from fmi2SetupExperiment takes precedence" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="1e-12" max="0.01"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="39" dependencies="39" dependenciesKind="dependent"/>
-      <Unknown index="40" dependencies="40" dependenciesKind="dependent"/>
-      <Unknown index="46" dependencies="46" dependenciesKind="dependent"/>
-      <Unknown index="47" dependencies="47" dependenciesKind="dependent"/>
-      <Unknown index="48" dependencies="48" dependenciesKind="dependent"/>
-      <Unknown index="49" dependencies="37 38 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="50" dependencies="39 40 46" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="51" dependencies="39 40 46" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="52" dependencies="37 38 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="53" dependencies="39 40 46" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="42" dependencies="42" dependenciesKind="dependent"/>
+      <Unknown index="43" dependencies="43" dependenciesKind="dependent"/>
+      <Unknown index="49" dependencies="49" dependenciesKind="dependent"/>
+      <Unknown index="50" dependencies="50" dependenciesKind="dependent"/>
+      <Unknown index="51" dependencies="51" dependenciesKind="dependent"/>
+      <Unknown index="52" dependencies="40 41 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="42 43 49" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="54" dependencies="42 43 49" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="55" dependencies="40 41 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="42 43 49" dependenciesKind="dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="54" dependencies="35 39 41 43" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="55" dependencies="36 40 42 44" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="56" dependencies="35 39 41 43" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="57" dependencies="36 40 42 44" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="35 43" dependenciesKind="dependent dependent"/>
-      <Unknown index="59" dependencies="36 44" dependenciesKind="dependent dependent"/>
-      <Unknown index="60" dependencies="46" dependenciesKind="dependent"/>
-      <Unknown index="61" dependencies="37 38 39 40 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="37 38 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="37 38 45 46 47 48" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="37 39 42 44 46 49" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="38 39 43 45 49" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="37 39 42 44 46" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="39 43 45 47" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="37 46" dependenciesKind="dependent dependent"/>
+      <Unknown index="62" dependencies="38 47" dependenciesKind="dependent dependent"/>
+      <Unknown index="63" dependencies="49" dependenciesKind="dependent"/>
+      <Unknown index="64" dependencies="40 41 42 43 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="40 41 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="40 41 48 49 50 51" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 39 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 39 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 39 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 40 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

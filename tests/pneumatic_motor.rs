@@ -1138,3 +1138,101 @@ fn gear_loss_inside_the_efficiency_blend_stays_above_its_bound() {
         }
     }
 }
+
+#[test]
+fn hold_traps_the_air_and_locks_the_output() {
+    // Both valves at 10 V, both ports at 6 bar; with `hold` on, the output shaft is turned by
+    // 0.02 rad (0.2 rad/s for 0.1 s) and then held still for 0.9 s (RK4, 2e-6 s). Checks:
+    // - no air flows (Q_air = 0, P_pn = 0) and the trapped air follows its isothermal law exactly,
+    //   (p_A + p_atm) exp(D theta_m/V) and (p_B + p_atm) exp(-D theta_m/V) constant (1e-9);
+    // - at rest the output torque is the static equilibrium of that air spring: tau = N eta_f
+    //   T_stall (f_T(p_A) - f_T(p_B)) with theta_m = N (theta_out + phi), tau = K1 phi, solved by
+    //   fixed-point iteration (1e-3 of tau; measured below): about -15 N m, the air spring holding
+    //   about 770 N m/rad at the output;
+    // - without hold the same motion leaves almost no torque at rest (the valves refill the
+    //   ports): below 2 % of the held torque.
+    let run = |hold: bool| {
+        let mut m = Pm {
+            hold,
+            u_a: 10.0,
+            u_b: 10.0,
+            p_a_start: 6.0 * BAR,
+            p_b_start: 6.0 * BAR,
+            ..Pm::default()
+        };
+        m.initialize(0.0).unwrap();
+        let n = Pm::N_STATES;
+        let mut x = vec![0.0; n];
+        m.get_states(&mut x);
+        let th0 = x[6];
+        let inv0 = [
+            (x[0] + P_ATM) * (m.displacement * th0 / m.v_port).exp(),
+            (x[1] + P_ATM) * (-m.displacement * th0 / m.v_port).exp(),
+        ];
+        let input = |t: f64| if t < 0.1 { (0.2 * t, 0.2) } else { (0.02, 0.0) };
+        let dt = 2e-6;
+        let rhs = |m: &mut Pm, t: f64, x: &[f64]| {
+            (m.theta_out, m.omega_out) = input(t);
+            m.set_states(x);
+            let mut d = vec![0.0; n];
+            m.derivatives(t, &mut d);
+            d
+        };
+        let mut t = 0.0;
+        for _ in 0..500_000 {
+            let k1 = rhs(&mut m, t, &x);
+            let y: Vec<f64> = x.iter().zip(&k1).map(|(a, b)| a + 0.5 * dt * b).collect();
+            let k2 = rhs(&mut m, t + 0.5 * dt, &y);
+            let y: Vec<f64> = x.iter().zip(&k2).map(|(a, b)| a + 0.5 * dt * b).collect();
+            let k3 = rhs(&mut m, t + 0.5 * dt, &y);
+            let y: Vec<f64> = x.iter().zip(&k3).map(|(a, b)| a + dt * b).collect();
+            let k4 = rhs(&mut m, t + dt, &y);
+            for i in 0..n {
+                x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            }
+            t += dt;
+        }
+        (m.theta_out, m.omega_out) = input(t);
+        m.set_states(&x);
+        m.calculate(t);
+        (m, inv0, x[6])
+    };
+    let (held, inv0, th) = run(true);
+    assert_eq!((held.q_air, held.p_pn), (0.0, 0.0));
+    let k = held.displacement / held.v_port;
+    let inv = [
+        (held.p_a + P_ATM) * (k * th).exp(),
+        (held.p_b + P_ATM) * (-k * th).exp(),
+    ];
+    for i in 0..2 {
+        assert!(
+            (inv[i] - inv0[i]).abs() <= 1e-9 * inv0[i],
+            "port {i}: {} vs {}",
+            inv[i],
+            inv0[i]
+        );
+    }
+    // the static equilibrium by fixed-point iteration
+    let f_t = |p: f64| held.factors(p).0;
+    let (p0, th_out) = (6.0 * BAR + P_ATM, 0.02);
+    let mut tau = 0.0;
+    for _ in 0..50 {
+        let dth = N * (th_out + tau / 67000.0);
+        let (pa, pb) = (p0 * (-k * dth).exp() - P_ATM, p0 * (k * dth).exp() - P_ATM);
+        tau = N * ETA_F * T_STALL * (f_t(pa) - f_t(pb));
+    }
+    println!(
+        "held torque {} N m, static air-spring equilibrium {tau} N m ({:.0} N m/rad)",
+        held.tau,
+        tau / th_out
+    );
+    assert!(tau < -10.0, "{tau}");
+    assert!(
+        (held.tau - tau).abs() <= 1e-3 * tau.abs(),
+        "{} vs {tau}",
+        held.tau
+    );
+    let (free, _, _) = run(false);
+    println!("without hold: {} N m", free.tau);
+    assert!(free.tau.abs() < 0.02 * tau.abs(), "{}", free.tau);
+}

@@ -88,6 +88,11 @@ pub const UNITS: &[Unit] = &[
         display: &[du("cm3", 1e6), du("L", 1e3)],
     },
     Unit {
+        name: "m3/rad",
+        base: [0, 3, 0, 0, 0, 0, 0, -1],
+        display: &[],
+    },
+    Unit {
         name: "m3/s",
         base: [0, 3, -1, 0, 0, 0, 0, 0],
         display: &[du("L/min", 6e4)],

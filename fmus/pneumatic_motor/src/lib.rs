@@ -639,6 +639,27 @@ pub struct PneumaticMotor {
         description = "Rate pulling the twist toward s theta_m/N - theta_out (0 = off: twist from the speeds, as held inputs need)"
     )]
     pub k_correction: f64,
+    /// Volume the vanes sweep per radian of the rotor [m^3/rad].
+    #[var(
+        name = "displacement",
+        causality = "parameter",
+        unit = "m3/rad",
+        start = 1.2127e-6,
+        min = 0.0,
+        description = "Volume the vanes sweep per radian (default T_stall/p_ref of the default motor: an ideal motor's stall torque per pressure); used with hold"
+    )]
+    pub displacement: f64,
+    /// Air volume trapped on each side of the vanes when the exhaust is blocked [m^3].
+    #[var(
+        name = "V_port",
+        causality = "parameter",
+        unit = "m3",
+        display_unit = "cm3",
+        start = 2e-5,
+        min = 1e-9,
+        description = "Air volume trapped per port (motor chamber and hose to the blocked valve) when hold is on (assumed 20 cm3)"
+    )]
+    pub v_port: f64,
     /// Bandwidth of the output-torque sensor [Hz].
     #[var(
         name = "f_sensor",
@@ -700,9 +721,18 @@ pub struct PneumaticMotor {
         start = 0.0,
         min = 0.0,
         max = 10.0,
-        description = "Voltage of valve B (port B: drives the motor backward; both ports equally pressurised: no torque at rest, only a damper when moved)"
+        description = "Voltage of valve B (port B: drives the motor backward; both ports equally pressurised: no torque at rest, only a damper when moved; with hold they lock)"
     )]
     pub u_b: f64,
+    /// Exhaust blocked: the air in both ports is trapped (seed 004's hold).
+    #[var(
+        name = "hold",
+        causality = "input",
+        variability = "discrete",
+        start = false,
+        description = "Both ports shut off from their valves (exhaust blocked): the air is trapped and compressed or expanded isothermally by the vanes, so the motor holds against a load like an air spring (seed 004 holds the trunk this way); no air is consumed"
+    )]
+    pub hold: bool,
     /// Output-shaft angle [rad].
     #[var(
         name = "theta_out",
@@ -1062,6 +1092,24 @@ impl PneumaticMotor {
             z.chain(zv.ln_1p(), 1.0 / (1.0 + zv))
         };
         let p_pn = (q_a * ln1p(x[P_A]) + q_b * ln1p(x[P_B])) * self.p_atm;
+        // Exhaust blocked: no flow; each port's trapped air follows the vanes isothermally,
+        // (p + p_atm) (V_port +- D dtheta) = const, linearised in the volume: port A's side grows
+        // with forward rotation, port B's shrinks.
+        let (dp_a, dp_b, dr_a, dr_b, q_a, q_b, p_pn) = if self.hold {
+            let k = self.displacement / self.v_port;
+            let zero = S::cst(0.0);
+            (
+                -(x[P_A] + self.p_atm) * w * k,
+                (x[P_B] + self.p_atm) * w * k,
+                zero,
+                zero,
+                zero,
+                zero,
+                zero,
+            )
+        } else {
+            (dp_a, dp_b, dr_a, dr_b, q_a, q_b, p_pn)
+        };
         // Harmonic drive.
         let s_n = self.direction() / self.ratio;
         let w_g = w * s_n;
@@ -1141,6 +1189,7 @@ impl Model for PneumaticMotor {
             "T_load = s tau/N (g/eta_forward + (1 - g) eta_back), g = smoothstep over sign(tau) w_g in [-omega_eps, 0]",
             "der(theta_m) = w_m; J_rotor der(w_m) = T_m - b_rotor w_m - T_load; P_mech = tau omega_out",
             "der(tau_FB) = 2 pi f_sensor (tau - tau_FB), tau_FB = tau at the start",
+            "hold: der(p_A) = -(p_A + p_atm) D w_m/V_port, der(p_B) = +(p_B + p_atm) D w_m/V_port, no air flow",
         ],
         default_experiment: (0.0, 1.0, 1e-3),
     };
