@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMotor" guid="{08820ba6-46ab-ba9b-bd75-02ad4ca82b32}" description="Actuation unit of seed 004: two proportional pressure valves (0-10 V -&gt; 0-6 bar, first- or second-order pressure response, zero-point suppression, optional hysteresis) feeding a reversible vane air motor (linear torque-speed line scaled by catalogue pressure correction factors, air consumption, rotor inertia), driving the output shaft through a harmonic drive (ratio, forward/back-driven efficiency, three-segment stiffness with damping). Force-element causality: inputs valve voltages and output-shaft angle and speed; output shaft torque." generationTool="exosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PneumaticMotor" guid="{b453c6a4-9d86-be9c-3cb8-485db8ba5432}" description="Actuation unit of seed 004: two proportional pressure valves (0-10 V -&gt; 0-6 bar, first- or second-order pressure response, zero-point suppression, optional hysteresis) feeding a reversible vane air motor (linear torque-speed line scaled by catalogue pressure correction factors, air consumption, rotor inertia), driving the output shaft through a harmonic drive (ratio, forward/back-driven efficiency, three-segment stiffness with damping). Force-element causality: inputs valve voltages and output-shaft angle and speed; output shaft torque." generationTool="exosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PneumaticMotor" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <CoSimulation modelIdentifier="PneumaticMotor" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
@@ -250,7 +250,7 @@
       <Real unit="V" start="0" min="0" max="10"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="hold" valueReference="38" description="Both ports shut off from their valves (exhaust blocked): the air is trapped and compressed or expanded isothermally by the vanes, so the motor holds against a load like an air spring (seed 004 holds the trunk this way); no air is consumed" causality="input" variability="discrete">
+    <ScalarVariable name="hold" valueReference="38" description="Both ports shut off from their valves: the air is trapped and compressed or expanded isothermally by the vanes, so the motor holds against a load like an ideal, leak-free air spring (seed 004 holds the trunk by stopping the discharge); no air is consumed. A discrete input: Model Exchange hosts change it in event mode" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 40 -->
@@ -375,9 +375,9 @@
       <Unknown index="51" dependencies="51" dependenciesKind="dependent"/>
       <Unknown index="52" dependencies="40 41 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="53" dependencies="42 43 49" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="54" dependencies="42 43 49" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="54" dependencies="39 42 43 49" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="55" dependencies="40 41 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="56" dependencies="42 43 49" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="56" dependencies="39 42 43 49" dependenciesKind="dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="57" dependencies="37 39 42 44 46 49" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>

@@ -730,7 +730,7 @@ pub struct PneumaticMotor {
         causality = "input",
         variability = "discrete",
         start = false,
-        description = "Both ports shut off from their valves (exhaust blocked): the air is trapped and compressed or expanded isothermally by the vanes, so the motor holds against a load like an air spring (seed 004 holds the trunk this way); no air is consumed"
+        description = "Both ports shut off from their valves: the air is trapped and compressed or expanded isothermally by the vanes, so the motor holds against a load like an ideal, leak-free air spring (seed 004 holds the trunk by stopping the discharge); no air is consumed. A discrete input: Model Exchange hosts change it in event mode"
     )]
     pub hold: bool,
     /// Output-shaft angle [rad].
@@ -892,7 +892,7 @@ pub struct PneumaticMotor {
         causality = "output",
         unit = "m3/s",
         display_unit = "L/min",
-        depends = "p_A p_B omega_m",
+        depends = "p_A p_B omega_m hold",
         description = "Air consumption of both ports, free air (NL/min at atmospheric pressure): f_Q(p) Q_stall at stall up to f_Q(p) Q_free at and beyond free speed, per port"
     )]
     pub q_air: f64,
@@ -910,7 +910,7 @@ pub struct PneumaticMotor {
         name = "P_pn",
         causality = "output",
         unit = "W",
-        depends = "p_A p_B omega_m",
+        depends = "p_A p_B omega_m hold",
         description = "Pneumatic power in: isothermal power of the consumed air, p_atm Q ln(1 + p/p_atm) per port"
     )]
     pub p_pn: f64,
@@ -1092,9 +1092,11 @@ impl PneumaticMotor {
             z.chain(zv.ln_1p(), 1.0 / (1.0 + zv))
         };
         let p_pn = (q_a * ln1p(x[P_A]) + q_b * ln1p(x[P_B])) * self.p_atm;
-        // Exhaust blocked: no flow; each port's trapped air follows the vanes isothermally,
-        // (p + p_atm) (V_port +- D dtheta) = const, linearised in the volume: port A's side grows
-        // with forward rotation, port B's shrinks.
+        // Ports shut: no flow; each port's trapped air follows the vanes isothermally with the
+        // volume change linearised, d(p + p_atm)/(p + p_atm) = -+ D dtheta/V_port (a modelling
+        // choice: its integral is exponential in the angle; leakage past the vanes, which would
+        // bleed the spring, is left out; the second-order valves' rates stay frozen): port A's
+        // side grows with forward rotation, port B's shrinks.
         let (dp_a, dp_b, dr_a, dr_b, q_a, q_b, p_pn) = if self.hold {
             let k = self.displacement / self.v_port;
             let zero = S::cst(0.0);
