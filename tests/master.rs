@@ -945,18 +945,13 @@ fn connection_transformations_and_unit_conversions_apply() {
 // ---------------------------------------------------------------------------------------------
 // 7. Algebraic loops and the Gauss-Seidel order, from the declared dependencies
 
-#[test]
-fn algebraic_loops_are_reported_from_declared_feedthrough() {
-    // The pythonfmu PIController (y depends on u_m) would need libpython preloaded; a copy of the
-    // C Lag whose modelDescription declares x to depend directly on u (index 3) gives the same
-    // declared structure without Python.
-    let dir = tempfile::tempdir().unwrap();
-    let d = dir.path();
-    let through = edited_fmu("Lag", &d.join("Through.fmu"), |t| {
+/// A copy of the C Lag in `dir` whose modelDescription declares x to depend directly on u
+/// (index 3): a feedthrough component without Python.
+fn through_lag(dir: &Path) -> PathBuf {
+    edited_fmu("Lag", &dir.join("Through.fmu"), |t| {
         let start = t.find("<Outputs>").unwrap();
         let end = t.find("</Outputs>").unwrap();
-        let outputs = &t[start..end];
-        let edited = outputs
+        let edited = t[start..end]
             .replacen("dependencies=\"1\"", "dependencies=\"1 3\"", 1)
             .replacen(
                 "dependenciesKind=\"dependent\"",
@@ -964,7 +959,17 @@ fn algebraic_loops_are_reported_from_declared_feedthrough() {
                 1,
             );
         format!("{}{edited}{}", &t[..start], &t[end..])
-    });
+    })
+}
+
+#[test]
+fn algebraic_loops_are_reported_from_declared_feedthrough() {
+    // The pythonfmu PIController (y depends on u_m) would need libpython preloaded; a copy of the
+    // C Lag whose modelDescription declares x to depend directly on u (index 3) gives the same
+    // declared structure without Python.
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let through = through_lag(d);
     let refs: [(&str, &Path); 2] = [("Through", &through), ("Lag", &foreign::c_fmu("Lag"))];
 
     // a <-> b, both with feedthrough: one loop, naming both connections.
@@ -1026,18 +1031,7 @@ fn feedthrough_to_an_output_nobody_reads_closes_no_loop() {
             1,
         )
     });
-    let through = edited_fmu("Lag", &d.join("Through.fmu"), |t| {
-        let start = t.find("<Outputs>").unwrap();
-        let end = t.find("</Outputs>").unwrap();
-        let edited = t[start..end]
-            .replacen("dependencies=\"1\"", "dependencies=\"1 3\"", 1)
-            .replacen(
-                "dependenciesKind=\"dependent\"",
-                "dependenciesKind=\"dependent dependent\"",
-                1,
-            );
-        format!("{}{edited}{}", &t[..start], &t[end..])
-    });
+    let through = through_lag(d);
     let refs: [(&str, &Path); 3] = [
         ("MassV", &mass_v),
         ("Through", &through),

@@ -1,8 +1,8 @@
 //! The monolithic reference of `systems/squat_hydraulic.ssd`: the same Rust models (the free
 //! HumanBody, the driven reference HumanBody, three HydraulicCylinders, three PidControllers)
 //! through the model core, no FMI in between, with the parameters, the linear transformations and
-//! the connection list read from (and checked against) the .ssd, integrated as one ODE by
-//! classical RK4 with a fixed step. Couplings are algebraic: at each stage the PIDs see the
+//! the connection list read from (and checked against) the .ssd, integrated as one ODE by the
+//! core's stiff ESDIRK34 ([`Squat::run_stiff`]). Couplings are algebraic: at each stage the PIDs see the
 //! current angles and reference rates, the cylinders the current valve commands and rod motion,
 //! the body the current cylinder forces.
 #![allow(dead_code)]
@@ -257,49 +257,6 @@ impl Squat {
             c[0].force, c[1].force, c[2].force, c[0].p_a, c[1].p_a, c[2].p_a, b.ankle_q, b.knee_q,
             b.hip_q,
         ]
-    }
-
-    /// Integrates to `stop` with RK4 step `h`, recording [`SIGNALS`] every `every` steps (at
-    /// t = 0 first). Returns (times, rows).
-    pub fn run(mut self, stop: f64, h: f64, every: usize) -> (Vec<f64>, Vec<[f64; 9]>) {
-        let steps = (stop / h).round() as usize;
-        let n = Self::n();
-        let mut x = self.states();
-        let (mut k1, mut k2, mut k3, mut k4, mut y) = (
-            vec![0.0; n],
-            vec![0.0; n],
-            vec![0.0; n],
-            vec![0.0; n],
-            vec![0.0; n],
-        );
-        let mut times = vec![0.0];
-        let mut rows = vec![self.signals()];
-        for i in 0..steps {
-            let t = i as f64 * h;
-            self.rhs(t, &x, &mut k1);
-            for j in 0..n {
-                y[j] = x[j] + 0.5 * h * k1[j];
-            }
-            self.rhs(t + 0.5 * h, &y, &mut k2);
-            for j in 0..n {
-                y[j] = x[j] + 0.5 * h * k2[j];
-            }
-            self.rhs(t + 0.5 * h, &y, &mut k3);
-            for j in 0..n {
-                y[j] = x[j] + h * k3[j];
-            }
-            self.rhs(t + h, &y, &mut k4);
-            for j in 0..n {
-                x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
-            }
-            if (i + 1) % every == 0 {
-                self.set(&x);
-                self.couple(t + h);
-                times.push((i + 1) as f64 * h);
-                rows.push(self.signals());
-            }
-        }
-        (times, rows)
     }
 }
 
