@@ -1,14 +1,10 @@
 #!/usr/bin/env bash
-# Runs every test: Rust (cargo test) and the Python cross-checks (fmpy, C host, valgrind).
+# Runs every test: Rust (cargo test) and the Python cross-checks (fmpy, libcosim, the C host on
+# Linux, valgrind, and the C host built with mingw over the Windows binaries under wine).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
-for tool in gcc valgrind; do
-  if ! command -v "$tool" >/dev/null; then
-    echo "installing $tool" >&2
-    (apt-get update -qq && apt-get install -y -qq "$tool") >&2
-  fi
-done
+bash ci/toolchains.sh test
 python="$(bash ci/venv.sh)"
 echo "== exosim pack" >&2
 cargo run --release -q -p exosim-cli -- pack --check

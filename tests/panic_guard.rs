@@ -5,60 +5,7 @@ mod common;
 
 use common::Fmu;
 use exosim::fmi2::abi::fmi2Status::*;
-use exosim::model::{Model, ModelInfo};
-use exosim::ModelInterface;
-use serde::{Deserialize, Serialize};
-
-/// der(x) = -k*x; panics when the input `trigger` exceeds 1 (a stand-in for a model bug) and
-/// returns NaN below -1 (a model leaving its domain). No analytic Jacobian.
-#[derive(ModelInterface, Clone, Serialize, Deserialize)]
-struct Fragile {
-    #[var(
-        causality = "parameter",
-        unit = "1/s",
-        start = 1.0,
-        min = 0.0,
-        description = "decay rate"
-    )]
-    k: f64,
-    #[var(
-        causality = "input",
-        unit = "1",
-        start = 0.0,
-        description = "panics above 1"
-    )]
-    trigger: f64,
-    #[var(
-        state,
-        unit = "1",
-        start = 1.0,
-        initial = "exact",
-        description = "the state"
-    )]
-    x: f64,
-}
-
-impl Model for Fragile {
-    const INFO: ModelInfo = ModelInfo {
-        name: "Fragile",
-        description: "test model",
-        equations: &["der(x) = -k*x"],
-        default_experiment: (0.0, 1.0, 0.1),
-    };
-    fn derivatives(&self, _t: f64, dx: &mut [f64]) {
-        assert!(
-            self.trigger <= 1.0,
-            "trigger = {} went above 1",
-            self.trigger
-        );
-        dx[0] = if self.trigger < -1.0 {
-            f64::NAN
-        } else {
-            -self.k * self.x
-        };
-    }
-    fn calculate(&mut self, _t: f64) {}
-}
+use fragile_fmu::Fragile;
 
 #[test]
 fn dahlquist_decays_to_the_exact_value() {
@@ -73,11 +20,11 @@ fn dahlquist_decays_to_the_exact_value() {
 fn a_panic_becomes_fmi2_fatal() {
     let f = Fmu::<Fragile>::initialized(true, &[], &[]);
     assert_eq!(f.step(0.0, 0.1), fmi2OK);
-    assert_eq!(f.set("trigger", 2.0), fmi2OK);
+    assert_eq!(f.set("trigger", 20.0), fmi2OK);
     assert_eq!(f.step(0.1, 0.1), fmi2Fatal);
     let m = f.last_message();
     assert!(
-        m.contains("panic") && m.contains("trigger = 2 went above 1"),
+        m.contains("panic") && m.contains("trigger = 20 went above 10"),
         "{m}"
     );
     assert_eq!(
@@ -99,7 +46,7 @@ fn a_failed_step_is_discarded_and_can_be_rolled_back() {
         fmi2OK
     );
     let x_before = f.get("x");
-    assert_eq!(f.set("trigger", -2.0), fmi2OK);
+    assert_eq!(f.set("trigger", -20.0), fmi2OK);
     assert_eq!(f.step(0.1, 0.1), fmi2Discard);
     assert!(f.last_message().contains("discarded"));
     assert_eq!(f.get("x"), x_before, "the state stays at the step's start");
@@ -152,7 +99,7 @@ fn the_step_status_travels_with_the_state() {
         unsafe { x::get_fmu_state::<Fragile>(f.c, &mut state) },
         fmi2OK
     );
-    assert_eq!(f.set("trigger", -2.0), fmi2OK);
+    assert_eq!(f.set("trigger", -20.0), fmi2OK);
     assert_eq!(f.step(0.1, 0.1), fmi2Discard);
     assert_eq!(status(&f), fmi2Discard);
     let m = f.messages();
@@ -184,7 +131,7 @@ fn non_finite_derivatives_are_discarded_not_errors() {
         unsafe { x::get_derivatives::<Fragile>(f.c, dx.as_mut_ptr(), 1) },
         fmi2OK
     );
-    assert_eq!(f.set("trigger", -2.0), fmi2OK);
+    assert_eq!(f.set("trigger", -20.0), fmi2OK);
     assert_eq!(
         unsafe { x::get_derivatives::<Fragile>(f.c, dx.as_mut_ptr(), 1) },
         fmi2Discard

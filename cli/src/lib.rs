@@ -7,7 +7,7 @@ pub mod demo;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use exosim::pack::{write_fmu, FmuSpec};
+use exosim::pack::{write_fmu, FmuSpec, PlatformBinary};
 
 /// Every FMU of the library: its crate and its model.
 pub const FMUS: &[FmuSpec] = &[
@@ -31,13 +31,146 @@ pub fn find(name: &str) -> Option<&'static FmuSpec> {
         .find(|s| s.model_name == name || s.crate_name == name)
 }
 
-/// Builds the cdylibs of `specs` in release mode with their `fmu` feature (one cargo call) and
-/// returns their paths.
-pub fn build_libraries(specs: &[&FmuSpec]) -> Result<Vec<PathBuf>, String> {
+/// A platform the FMUs carry a binary for, by its FMI 2.0 folder name under `binaries/`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Platform {
+    /// `linux64`: x86-64 Linux (glibc), built natively.
+    Linux64,
+    /// `win64`: x86-64 Windows, cross-built with mingw-w64 (`x86_64-pc-windows-gnu`).
+    Win64,
+}
+
+impl Platform {
+    /// Every platform `exosim pack` can build.
+    pub const ALL: [Platform; 2] = [Platform::Linux64, Platform::Win64];
+    /// What `exosim pack` builds when `--platforms` is not given.
+    pub const DEFAULT: [Platform; 2] = [Platform::Linux64, Platform::Win64];
+
+    /// The folder name under `binaries/`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "linux64",
+            Platform::Win64 => "win64",
+        }
+    }
+
+    /// Parses a folder name (`linux64`, `win64`).
+    pub fn parse(name: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|p| p.name() == name.trim())
+            .ok_or_else(|| {
+                let known: Vec<_> = Self::ALL.iter().map(|p| p.name()).collect();
+                format!("unknown platform \"{name}\" (known: {})", known.join(", "))
+            })
+    }
+
+    /// Parses a comma-separated list, e.g. `linux64,win64`.
+    pub fn parse_list(list: &str) -> Result<Vec<Self>, String> {
+        let mut platforms = Vec::new();
+        for name in list.split(',').filter(|n| !n.trim().is_empty()) {
+            let p = Self::parse(name)?;
+            if !platforms.contains(&p) {
+                platforms.push(p);
+            }
+        }
+        if platforms.is_empty() {
+            return Err("--platforms names no platform".into());
+        }
+        Ok(platforms)
+    }
+
+    /// The Rust target triple; `None` for the native build.
+    fn rust_target(self) -> Option<&'static str> {
+        match self {
+            Platform::Linux64 => None,
+            Platform::Win64 => Some("x86_64-pc-windows-gnu"),
+        }
+    }
+
+    /// The extension of a shared library there.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "so",
+            Platform::Win64 => "dll",
+        }
+    }
+
+    /// The file cargo leaves for crate `crate_name`.
+    fn library_file(self, crate_name: &str) -> String {
+        match self {
+            Platform::Linux64 => format!("lib{crate_name}.so"),
+            Platform::Win64 => format!("{crate_name}.dll"),
+        }
+    }
+
+    /// Checks that the tools to build for this platform are installed; the error names the
+    /// command that installs them.
+    pub fn check_toolchain(self) -> Result<(), String> {
+        match self {
+            Platform::Linux64 => {
+                if cfg!(all(target_os = "linux", target_arch = "x86_64")) {
+                    Ok(())
+                } else {
+                    Err("linux64 binaries are built on x86-64 Linux only".into())
+                }
+            }
+            Platform::Win64 => {
+                let target = "x86_64-pc-windows-gnu";
+                let hint = "or pack without Windows binaries: exosim pack --platforms linux64";
+                let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+                let libdir = Command::new(&rustc)
+                    .args(["--print", "target-libdir", "--target", target])
+                    .output()
+                    .ok()
+                    .filter(|o| o.status.success())
+                    .map(|o| PathBuf::from(String::from_utf8_lossy(&o.stdout).trim()));
+                let has_std =
+                    libdir
+                        .and_then(|d| std::fs::read_dir(d).ok())
+                        .is_some_and(|mut d| {
+                            d.any(|e| {
+                                e.is_ok_and(|e| {
+                                    e.file_name().to_string_lossy().starts_with("libstd-")
+                                })
+                            })
+                        });
+                if !has_std {
+                    return Err(format!(
+                        "win64: the Rust standard library for {target} is not installed; \
+                         install it with `rustup target add {target}` ({hint})"
+                    ));
+                }
+                let linker = Command::new(WIN64_LINKER).arg("--version").output();
+                if !linker.is_ok_and(|o| o.status.success()) {
+                    return Err(format!(
+                        "win64: the mingw-w64 linker {WIN64_LINKER} is not installed; install it \
+                         with `apt-get install gcc-mingw-w64-x86-64` ({hint})"
+                    ));
+                }
+                Ok(())
+            }
+        }
+    }
+}
+
+/// The linker of the `win64` build (also named in `.cargo/config.toml`).
+const WIN64_LINKER: &str = "x86_64-w64-mingw32-gcc";
+
+/// Builds the cdylibs of `specs` for `platform` in release mode with their `fmu` feature (one
+/// cargo call) and returns their paths.
+pub fn build_libraries(specs: &[&FmuSpec], platform: Platform) -> Result<Vec<PathBuf>, String> {
+    platform.check_toolchain()?;
     let root = workspace_root();
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(&cargo);
     cmd.current_dir(&root).args(["build", "--release", "--lib"]);
+    if let Some(target) = platform.rust_target() {
+        cmd.args(["--target", target]);
+        if platform == Platform::Win64 {
+            cmd.env("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER", WIN64_LINKER);
+        }
+    }
     let features: Vec<String> = specs
         .iter()
         .map(|s| format!("{}/fmu", s.crate_name))
@@ -50,17 +183,22 @@ pub fn build_libraries(specs: &[&FmuSpec]) -> Result<Vec<PathBuf>, String> {
         .status()
         .map_err(|e| format!("cannot run {cargo}: {e}"))?;
     if !status.success() {
-        return Err(format!("building the FMU libraries failed ({status})"));
+        return Err(format!(
+            "building the FMU libraries for {} failed ({status})",
+            platform.name()
+        ));
     }
-    let target = std::env::var_os("CARGO_TARGET_DIR")
+    let mut dir = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
+    if let Some(target) = platform.rust_target() {
+        dir.push(target);
+    }
+    dir.push("release");
     specs
         .iter()
         .map(|s| {
-            let lib = target
-                .join("release")
-                .join(format!("lib{}.so", s.crate_name));
+            let lib = dir.join(platform.library_file(s.crate_name));
             if lib.exists() {
                 Ok(lib)
             } else {
@@ -70,10 +208,44 @@ pub fn build_libraries(specs: &[&FmuSpec]) -> Result<Vec<PathBuf>, String> {
         .collect()
 }
 
-/// Builds `specs`, writes `<out_dir>/<Model>.fmu` for each and refreshes the checked-in
-/// `modelDescription/<Model>.xml`; with `check`, a checked-in file that differs from the
-/// generated one is an error instead (nothing is packed). Returns the FMU paths.
-pub fn pack(specs: &[&FmuSpec], out_dir: &Path, check: bool) -> Result<Vec<PathBuf>, String> {
+/// Builds `specs` for every one of `platforms` and writes `<out_dir>/<Model>.fmu` for each (one
+/// binary per platform). Every platform's toolchain is checked before anything is built.
+/// Returns the FMU paths.
+pub fn package(
+    specs: &[&FmuSpec],
+    out_dir: &Path,
+    platforms: &[Platform],
+) -> Result<Vec<PathBuf>, String> {
+    for p in platforms {
+        p.check_toolchain()?;
+    }
+    let mut binaries: Vec<Vec<PlatformBinary>> = vec![Vec::new(); specs.len()];
+    for &platform in platforms {
+        let libs = build_libraries(specs, platform)?;
+        for (path, per_fmu) in libs.into_iter().zip(&mut binaries) {
+            per_fmu.push(PlatformBinary {
+                platform: platform.name(),
+                extension: platform.extension(),
+                path,
+            });
+        }
+    }
+    specs
+        .iter()
+        .zip(binaries)
+        .map(|(spec, libs)| write_fmu(spec, &libs, out_dir))
+        .collect()
+}
+
+/// [`package`]s `specs` and refreshes the checked-in `modelDescription/<Model>.xml`; with
+/// `check`, a checked-in file that differs from the generated one is an error instead (nothing
+/// is packed). Returns the FMU paths.
+pub fn pack(
+    specs: &[&FmuSpec],
+    out_dir: &Path,
+    check: bool,
+    platforms: &[Platform],
+) -> Result<Vec<PathBuf>, String> {
     let md_dir = workspace_root().join("modelDescription");
     let mut xmls = Vec::new();
     for spec in specs {
@@ -87,15 +259,13 @@ pub fn pack(specs: &[&FmuSpec], out_dir: &Path, check: bool) -> Result<Vec<PathB
         }
         xmls.push((md, xml));
     }
-    let libs = build_libraries(specs)?;
-    std::fs::create_dir_all(&md_dir)
-        .map_err(|e| format!("cannot create {}: {e}", md_dir.display()))?;
-    let mut written = Vec::new();
-    for ((spec, lib), (md, xml)) in specs.iter().zip(libs).zip(xmls) {
-        if !check {
+    let written = package(specs, out_dir, platforms)?;
+    if !check {
+        std::fs::create_dir_all(&md_dir)
+            .map_err(|e| format!("cannot create {}: {e}", md_dir.display()))?;
+        for (md, xml) in xmls {
             std::fs::write(&md, xml).map_err(|e| format!("cannot write {}: {e}", md.display()))?;
         }
-        written.push(write_fmu(spec, &lib, out_dir)?);
     }
     Ok(written)
 }

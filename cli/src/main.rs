@@ -28,6 +28,10 @@ enum Cmd {
         /// Fail instead of rewriting a stale checked-in modelDescription/<Model>.xml (CI).
         #[arg(long)]
         check: bool,
+        /// Platforms to build binaries for, comma-separated: linux64, win64 (win64 needs
+        /// `rustup target add x86_64-pc-windows-gnu` and mingw-w64).
+        #[arg(long, default_value = "linux64,win64")]
+        platforms: String,
     },
     /// List the FMUs and their interfaces.
     List {
@@ -289,7 +293,19 @@ fn print_last(recorder: &exosim::master::Recorder) {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
-        Cmd::Pack { models, out, check } => {
+        Cmd::Pack {
+            models,
+            out,
+            check,
+            platforms,
+        } => {
+            let platforms = match exosim_cli::Platform::parse_list(&platforms) {
+                Ok(p) => p,
+                Err(e) => {
+                    eprintln!("exosim pack: {e}");
+                    return ExitCode::from(2);
+                }
+            };
             let specs: Vec<_> = if models.is_empty() {
                 exosim_cli::FMUS.iter().collect()
             } else {
@@ -311,7 +327,9 @@ fn main() -> ExitCode {
                 v
             };
             let all = models.is_empty();
-            let packed = exosim_cli::pack(&specs, &out, check).and_then(|mut paths| {
+            let names: Vec<_> = platforms.iter().map(|p| p.name()).collect();
+            println!("platforms: {}", names.join(", "));
+            let packed = exosim_cli::pack(&specs, &out, check, &platforms).and_then(|mut paths| {
                 if all {
                     paths.extend(exosim_cli::pack_systems(&out)?);
                 }

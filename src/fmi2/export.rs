@@ -5,9 +5,11 @@
 
 #![allow(clippy::missing_safety_doc)]
 
+use std::cell::{Cell, RefCell};
 use std::ffi::{c_char, c_int, CStr};
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::panic::{catch_unwind, AssertUnwindSafe, UnwindSafe};
 use std::ptr;
+use std::sync::Once;
 
 use super::abi::*;
 pub use super::instance::Mode;
@@ -45,6 +47,50 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
         .map(|s| s.to_string())
         .or_else(|| payload.downcast_ref::<String>().cloned())
         .unwrap_or_else(|| "unknown panic".into())
+}
+
+thread_local! {
+    /// How many FMI calls of this thread are inside [`catch_panic`] now.
+    static INSIDE_FMI_CALL: Cell<u32> = const { Cell::new(0) };
+    /// The message and location of the last panic caught inside an FMI call.
+    static CAUGHT_PANIC: RefCell<Option<String>> = const { RefCell::new(None) };
+}
+
+/// Installs (once per binary) the panic hook: a panic inside an FMI call prints nothing on the
+/// host's stderr (not even with `RUST_BACKTRACE` set); its message and location are kept for
+/// the instance's logger. Panics elsewhere (a Rust host linking the model in-process) go to
+/// the hook that was there before. Each FMU binary has its own copy of the standard library,
+/// and so its own hook: a host's hook is never replaced.
+fn install_panic_hook() {
+    static HOOK: Once = Once::new();
+    HOOK.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if INSIDE_FMI_CALL.try_with(Cell::get).unwrap_or(0) == 0 {
+                return previous(info);
+            }
+            let location = info
+                .location()
+                .map(|l| format!(" (at {}:{})", l.file(), l.line()))
+                .unwrap_or_default();
+            let text = format!("{}{location}", panic_text(info.payload()));
+            let _ = CAUGHT_PANIC.try_with(|c| c.replace(Some(text)));
+        }));
+    });
+}
+
+/// Runs `f`, turning a panic into `Err` with its message and location (logged by the caller,
+/// never printed).
+fn catch_panic<R>(f: impl FnOnce() -> R + UnwindSafe) -> Result<R, String> {
+    install_panic_hook();
+    INSIDE_FMI_CALL.with(|n| n.set(n.get() + 1));
+    let result = catch_unwind(f);
+    INSIDE_FMI_CALL.with(|n| n.set(n.get() - 1));
+    result.map_err(|payload| {
+        CAUGHT_PANIC
+            .with(|c| c.take())
+            .unwrap_or_else(|| panic_text(&*payload))
+    })
 }
 
 /// Runs `body` on the instance behind `c` after the null and call-sequence checks.
@@ -95,21 +141,18 @@ unsafe fn guarded<M: Model>(
     if inst.category_enabled("logCalls") {
         inst.log(fmi2OK, "logCalls", function);
     }
-    match catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
+    match catch_panic(AssertUnwindSafe(|| body(&mut *inst))) {
         Ok(Ok(status)) => status,
         Ok(Err(reason)) => {
             inst.log(fmi2Error, "logStatusError", &reason);
             fmi2Error
         }
-        Err(payload) => {
+        Err(panic) => {
             inst.data.mode = Mode::Fatal;
             inst.log(
                 fmi2Fatal,
                 "logStatusFatal",
-                &format!(
-                    "{function}: internal error (panic): {}",
-                    panic_text(&*payload)
-                ),
+                &format!("{function}: internal error (panic): {panic}"),
             );
             fmi2Fatal
         }
@@ -191,7 +234,7 @@ pub unsafe extern "C" fn instantiate<M: Model>(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
-    let result = catch_unwind(|| {
+    let result = catch_panic(|| {
         if functions.is_null() {
             return ptr::null_mut();
         }
@@ -285,7 +328,7 @@ pub unsafe extern "C" fn free_instance<M: Model>(c: fmi2Component) {
         }
         return;
     }
-    let _ = catch_unwind(|| {
+    let _ = catch_panic(|| {
         // SAFETY: `c` came from `instantiate::<M>` and is freed once, as the standard requires.
         let mut inst = unsafe { Box::from_raw(c as *mut Instance<M>) };
         for s in inst.states.drain(..) {

@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use libloading::os::unix::{Library, RTLD_GLOBAL, RTLD_LOCAL, RTLD_NOW};
+use libloading::Library;
 
 use crate::fmi2::abi::*;
 
@@ -147,6 +147,29 @@ pub const ME_FUNCTIONS: &[&str] = &[
     "fmi2GetContinuousStates",
 ];
 
+/// Opens a shared library, resolving every symbol now; `global` makes its symbols visible to
+/// libraries loaded later (`RTLD_GLOBAL`; Windows has no such scope and ignores it).
+///
+/// # Safety
+/// Loading a library runs its initialisers.
+#[cfg(unix)]
+unsafe fn open(path: &Path, global: bool) -> Result<Library, libloading::Error> {
+    use libloading::os::unix::{Library as UnixLibrary, RTLD_GLOBAL, RTLD_LOCAL, RTLD_NOW};
+    let scope = if global { RTLD_GLOBAL } else { RTLD_LOCAL };
+    // SAFETY: the caller's.
+    unsafe { UnixLibrary::open(Some(path), RTLD_NOW | scope) }.map(Into::into)
+}
+
+/// Opens a shared library (see the unix variant).
+///
+/// # Safety
+/// Loading a library runs its initialisers.
+#[cfg(not(unix))]
+unsafe fn open(path: &Path, _global: bool) -> Result<Library, libloading::Error> {
+    // SAFETY: the caller's.
+    unsafe { Library::new(path) }
+}
+
 /// A loaded FMU binary with its function table. The libraries stay loaded while it lives.
 pub struct Binary {
     /// Path of the shared library.
@@ -163,18 +186,12 @@ impl Binary {
         let mut preloaded = Vec::new();
         for p in &options.preload {
             // SAFETY: loading a library runs its initialisers; the user named it.
-            let lib = unsafe { Library::open(Some(p), RTLD_NOW | RTLD_GLOBAL) }
+            let lib = unsafe { open(p, true) }
                 .map_err(|e| format!("cannot preload {}: {e}", p.display()))?;
             preloaded.push(lib);
         }
-        let flags = RTLD_NOW
-            | if options.global {
-                RTLD_GLOBAL
-            } else {
-                RTLD_LOCAL
-            };
         // SAFETY: as above; the FMU's binary is what the user asked to load.
-        let library = unsafe { Library::open(Some(path), flags) }.map_err(|e| {
+        let library = unsafe { open(path, options.global) }.map_err(|e| {
             format!(
                 "cannot load {}: {e}{}",
                 path.display(),

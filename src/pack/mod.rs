@@ -574,13 +574,43 @@ pub fn documentation<M: Model>() -> String {
     s
 }
 
-/// Writes `<out_dir>/<Model>.fmu` from the generated XML and documentation and the built shared
-/// library `shared_library`; returns the archive's path.
-pub fn write_fmu(spec: &FmuSpec, shared_library: &Path, out_dir: &Path) -> Result<PathBuf, String> {
+/// One platform's shared library of an FMU: `binaries/<platform>/<Model>.<extension>`.
+#[derive(Clone, Debug)]
+pub struct PlatformBinary {
+    /// FMI 2.0 platform folder: `linux64`, `win64` or `darwin64`.
+    pub platform: &'static str,
+    /// File extension there: `so`, `dll` or `dylib`.
+    pub extension: &'static str,
+    /// The built library.
+    pub path: PathBuf,
+}
+
+/// Writes `<out_dir>/<Model>.fmu` from the generated XML and documentation and one built shared
+/// library per platform; returns the archive's path.
+pub fn write_fmu(
+    spec: &FmuSpec,
+    binaries: &[PlatformBinary],
+    out_dir: &Path,
+) -> Result<PathBuf, String> {
+    if binaries.is_empty() {
+        return Err(format!("{}: no binary to pack", spec.model_name));
+    }
     let xml = (spec.model_description)()?;
     let html = (spec.documentation)();
-    let binary = std::fs::read(shared_library)
-        .map_err(|e| format!("cannot read {}: {e}", shared_library.display()))?;
+    let mut entries: Vec<(String, Vec<u8>)> =
+        vec![("modelDescription.xml".into(), xml.into_bytes())];
+    for b in binaries {
+        let data =
+            std::fs::read(&b.path).map_err(|e| format!("cannot read {}: {e}", b.path.display()))?;
+        entries.push((
+            format!(
+                "binaries/{}/{}.{}",
+                b.platform, spec.model_name, b.extension
+            ),
+            data,
+        ));
+    }
+    entries.push(("documentation/index.html".into(), html.into_bytes()));
     std::fs::create_dir_all(out_dir)
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     let path = out_dir.join(format!("{}.fmu", spec.model_name));
@@ -590,12 +620,7 @@ pub fn write_fmu(spec: &FmuSpec, shared_library: &Path, out_dir: &Path) -> Resul
     let options = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .unix_permissions(0o644);
-    let entries: [(String, &[u8]); 3] = [
-        ("modelDescription.xml".into(), xml.as_bytes()),
-        (format!("binaries/linux64/{}.so", spec.model_name), &binary),
-        ("documentation/index.html".into(), html.as_bytes()),
-    ];
-    for (name, data) in entries {
+    for (name, data) in &entries {
         zip.start_file(name.as_str(), options)
             .and_then(|_| zip.write_all(data).map_err(Into::into))
             .map_err(|e| format!("cannot write {name} into {}: {e}", path.display()))?;

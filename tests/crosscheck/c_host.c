@@ -7,10 +7,15 @@
  *            deserializes into an uninitialised FMUstate (the FMU must not read it) and forgets
  *            one FMU state (fmi2FreeInstance must free it). With a second exosim FMU given, its
  *            instance and state are handed to the first FMU, which must refuse them.
- * Usage: c_host <library.so> <guid> <mode> [N [<other library.so> <other guid>]]
+ *   run    - one CS instance of any FMU: the Reals SET="vr=value,..." set in initialization mode,
+ *            steps of STEP seconds up to STOP, then prints "vr = value" (%.17g) for OUT="vr,..."
+ *   panic  - one CS instance of any FMU whose input VR_input makes the next step panic when set
+ *            to PANIC_VALUE: the step must return fmi2Fatal with the panic's message logged (the
+ *            test checks that nothing reached stderr) and the instance refuse further calls
+ * Usage: c_host <library> <guid> <mode> [N [<other library> <other guid>]]
+ * Builds with gcc (dlopen) and with mingw-w64 (LoadLibrary; run under wine).
  * Value references come from environment variables VR_<name>.
  * Exit code: number of failed checks (0 = pass). */
-#include <dlfcn.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -18,6 +23,25 @@
 #include <string.h>
 
 #include "fmi2Functions.h"
+
+/* Shared libraries: dlopen here, LoadLibrary on Windows (the same host built with mingw). */
+#ifdef _WIN32
+#include <windows.h>
+static void *lib_open(const char *path) { return (void *)LoadLibraryA(path); }
+static void *lib_symbol(void *l, const char *name) { return (void *)GetProcAddress((HMODULE)l, name); }
+static void lib_close(void *l) { FreeLibrary((HMODULE)l); }
+static const char *lib_error(void) {
+    static char text[64];
+    snprintf(text, sizeof text, "LoadLibrary error %lu", (unsigned long)GetLastError());
+    return text;
+}
+#else
+#include <dlfcn.h>
+static void *lib_open(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
+static void *lib_symbol(void *l, const char *name) { return dlsym(l, name); }
+static void lib_close(void *l) { dlclose(l); }
+static const char *lib_error(void) { return dlerror(); }
+#endif
 
 static int failures = 0;
 static int messages = 0;
@@ -50,7 +74,7 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
 static void *lib;
 #define LOAD(name) fmi2##name##TYPE *name = (fmi2##name##TYPE *)load("fmi2" #name)
 static void *load(const char *symbol) {
-    void *p = dlsym(lib, symbol);
+    void *p = lib_symbol(lib, symbol);
     if (!p) {
         printf("FAIL: missing symbol %s\n", symbol);
         exit(100);
@@ -82,15 +106,89 @@ static unsigned vr_of(const char *name) {
 
 static const fmi2CallbackFunctions callbacks = {logger, calloc, free, NULL, NULL};
 
+static const char *env_or_exit(const char *key) {
+    const char *v = getenv(key);
+    if (!v) {
+        printf("FAIL: environment variable %s not set\n", key);
+        exit(101);
+    }
+    return v;
+}
+
+/* A CS run of any FMU: SET, STEP, STOP and OUT from the environment (see the header). */
+static int run_mode(const char *guid) {
+    LOAD(Instantiate); LOAD(SetupExperiment); LOAD(EnterInitializationMode);
+    LOAD(ExitInitializationMode); LOAD(SetReal); LOAD(GetReal); LOAD(DoStep); LOAD(Terminate);
+    LOAD(FreeInstance);
+    const double step = atof(env_or_exit("STEP")), stop = atof(env_or_exit("STOP"));
+    const char *p = env_or_exit("SET");
+    double t = 0;
+    long i, n = (long)(stop / step + 0.5);
+    fmi2Component c = Instantiate("run", fmi2CoSimulation, guid, "", &callbacks, 0, 0);
+    CHECK(c != NULL, "instantiate: %s", last_message);
+    if (!c) return failures;
+    CHECK(SetupExperiment(c, fmi2False, 0, 0, fmi2True, stop) == fmi2OK, "setup: %s", last_message);
+    CHECK(EnterInitializationMode(c) == fmi2OK, "enter: %s", last_message);
+    while (*p) {
+        char *end;
+        fmi2ValueReference vr = (fmi2ValueReference)strtoul(p, &end, 10);
+        double v;
+        if (*end != '=') { printf("FAIL: bad SET at \"%s\"\n", p); return 102; }
+        v = strtod(end + 1, &end);
+        CHECK(SetReal(c, &vr, 1, &v) == fmi2OK, "set %u = %g: %s", vr, v, last_message);
+        p = *end == ',' ? end + 1 : end;
+    }
+    CHECK(ExitInitializationMode(c) == fmi2OK, "exit: %s", last_message);
+    for (i = 0; i < n && failures == 0; i++) {
+        CHECK(DoStep(c, t, step, fmi2True) == fmi2OK, "step at t = %g: %s", t, last_message);
+        t = (double)(i + 1) * step;
+    }
+    for (p = env_or_exit("OUT"); *p;) {
+        char *end;
+        fmi2ValueReference vr = (fmi2ValueReference)strtoul(p, &end, 10);
+        double v = NAN;
+        CHECK(GetReal(c, &vr, 1, &v) == fmi2OK, "get %u: %s", vr, last_message);
+        printf("%u = %.17g\n", vr, v);
+        p = *end == ',' ? end + 1 : end;
+    }
+    CHECK(Terminate(c) == fmi2OK, "terminate");
+    FreeInstance(c);
+    printf("%d failures, %d messages logged\n", failures, messages);
+    return failures;
+}
+
+/* A planted panic: fmi2Fatal, the message logged, nothing but fmi2FreeInstance afterwards. */
+static int panic_mode(const char *guid) {
+    LOAD(Instantiate); LOAD(SetupExperiment); LOAD(EnterInitializationMode);
+    LOAD(ExitInitializationMode); LOAD(SetReal); LOAD(DoStep); LOAD(FreeInstance);
+    const fmi2ValueReference vr = vr_of("input");
+    const double trigger = atof(env_or_exit("PANIC_VALUE"));
+    fmi2Component c = Instantiate("panic", fmi2CoSimulation, guid, "", &callbacks, 0, 0);
+    CHECK(c != NULL, "instantiate: %s", last_message);
+    if (!c) return failures;
+    CHECK(SetupExperiment(c, fmi2False, 0, 0, fmi2False, 0) == fmi2OK, "setup");
+    CHECK(EnterInitializationMode(c) == fmi2OK && ExitInitializationMode(c) == fmi2OK, "init");
+    CHECK(DoStep(c, 0, 1e-3, fmi2True) == fmi2OK, "a step before the panic: %s", last_message);
+    CHECK(SetReal(c, &vr, 1, &trigger) == fmi2OK, "set the trigger: %s", last_message);
+    CHECK(DoStep(c, 1e-3, 1e-3, fmi2True) == fmi2Fatal, "the panicking step is not fmi2Fatal");
+    CHECK(last_status == fmi2Fatal, "logged status %d", last_status);
+    printf("panic logged: %s\n", last_message);
+    CHECK(DoStep(c, 1e-3, 1e-3, fmi2True) == fmi2Fatal, "a call after the panic is not refused");
+    printf("after the panic: %s\n", last_message);
+    FreeInstance(c);
+    printf("%d failures, %d messages logged\n", failures, messages);
+    return failures;
+}
+
 int main(int argc, char **argv) {
     const char *guid, *mode;
     if (argc < 4) {
         printf("usage: c_host <library.so> <guid> <all|abuse|cycles> [N]\n");
         return 200;
     }
-    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+    lib = lib_open(argv[1]);
     if (!lib) {
-        printf("FAIL: dlopen: %s\n", dlerror());
+        printf("FAIL: cannot load %s: %s\n", argv[1], lib_error());
         return 201;
     }
     guid = argv[2];
@@ -108,6 +206,9 @@ int main(int argc, char **argv) {
     LOAD(GetContinuousStates); LOAD(GetNominalsOfContinuousStates); LOAD(SetRealInputDerivatives);
     LOAD(GetRealOutputDerivatives); LOAD(DoStep); LOAD(CancelStep); LOAD(GetStatus);
     LOAD(GetRealStatus); LOAD(GetIntegerStatus); LOAD(GetBooleanStatus); LOAD(GetStringStatus);
+
+    if (strcmp(mode, "run") == 0) return run_mode(guid);
+    if (strcmp(mode, "panic") == 0) return panic_mode(guid);
 
     /* The cycles mode runs on any FMU: it names its input, output and fixed parameter VR_input,
        VR_output and VR_fixed. The other modes are written for the PidController. */
@@ -296,7 +397,7 @@ int main(int argc, char **argv) {
         int n = argc > 4 ? atoi(argv[4]) : 1000, i, j;
         if (argc > 6) {
             /* Two exosim FMUs in one process: the other one's instance and state are refused. */
-            void *other = dlopen(argv[5], RTLD_NOW | RTLD_LOCAL);
+            void *other = lib_open(argv[5]);
             fmi2InstantiateTYPE *Instantiate2;
             fmi2FreeInstanceTYPE *FreeInstance2;
             fmi2GetFMUstateTYPE *GetFMUstate2;
@@ -304,12 +405,12 @@ int main(int argc, char **argv) {
             fmi2Component c, o;
             fmi2FMUstate foreign = NULL, mine = NULL;
             size_t size = 0;
-            CHECK(other != NULL, "dlopen %s", argv[5]);
+            CHECK(other != NULL, "load %s: %s", argv[5], lib_error());
             if (!other) return failures;
-            Instantiate2 = (fmi2InstantiateTYPE *)dlsym(other, "fmi2Instantiate");
-            FreeInstance2 = (fmi2FreeInstanceTYPE *)dlsym(other, "fmi2FreeInstance");
-            GetFMUstate2 = (fmi2GetFMUstateTYPE *)dlsym(other, "fmi2GetFMUstate");
-            FreeFMUstate2 = (fmi2FreeFMUstateTYPE *)dlsym(other, "fmi2FreeFMUstate");
+            Instantiate2 = (fmi2InstantiateTYPE *)lib_symbol(other, "fmi2Instantiate");
+            FreeInstance2 = (fmi2FreeInstanceTYPE *)lib_symbol(other, "fmi2FreeInstance");
+            GetFMUstate2 = (fmi2GetFMUstateTYPE *)lib_symbol(other, "fmi2GetFMUstate");
+            FreeFMUstate2 = (fmi2FreeFMUstateTYPE *)lib_symbol(other, "fmi2FreeFMUstate");
             o = Instantiate2("other", fmi2CoSimulation, argv[6], "", &callbacks, 0, 0);
             c = Instantiate("this", fmi2CoSimulation, guid, "", &callbacks, 0, 0);
             CHECK(o && c, "instantiate both FMUs: %s", last_message);
@@ -329,7 +430,7 @@ int main(int argc, char **argv) {
             CHECK(FreeFMUstate(c, &mine) == fmi2OK, "free own state");
             FreeInstance2(o);
             FreeInstance(c);
-            dlclose(other);
+            lib_close(other);
         }
         for (i = 0; i < n; i++) {
             fmi2Component c = Instantiate("cycle", fmi2CoSimulation, guid, "", &callbacks, 0, 0);
@@ -370,7 +471,7 @@ int main(int argc, char **argv) {
         printf("unknown mode %s\n", mode);
         return 202;
     }
-    dlclose(lib);
+    lib_close(lib);
     printf("%d failures, %d messages logged\n", failures, messages);
     return failures;
 }

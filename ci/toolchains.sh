@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs what the FMUs' platforms need (idempotent; needs root for apt-get, as on CI):
+#   bash ci/toolchains.sh build   the Rust target x86_64-pc-windows-gnu and mingw-w64 (win64 binaries)
+#   bash ci/toolchains.sh test    the same, plus gcc and valgrind (C host, leak checks) and wine
+#                                 (runs the Windows binaries under the mingw-built C host)
+# Without them, `exosim pack --platforms linux64` still packs Linux-only FMUs.
+set -euo pipefail
+what="${1:-build}"
+packages=()
+command -v x86_64-w64-mingw32-gcc >/dev/null || packages+=(gcc-mingw-w64-x86-64)
+if [ "$what" = test ]; then
+  command -v gcc >/dev/null || packages+=(gcc)
+  command -v valgrind >/dev/null || packages+=(valgrind)
+  command -v wine >/dev/null || packages+=(wine64 wine)
+fi
+if [ ${#packages[@]} -gt 0 ]; then
+  echo "installing ${packages[*]}" >&2
+  (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${packages[@]}") >&2
+fi
+target=x86_64-pc-windows-gnu
+libdir="$(rustc --print target-libdir --target "$target" 2>/dev/null || true)"
+if ! ls "$libdir"/libstd-* >/dev/null 2>&1; then
+  echo "installing the Rust target $target" >&2
+  rustup target add "$target" >&2
+fi

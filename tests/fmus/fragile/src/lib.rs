@@ -1,0 +1,63 @@
+//! `Fragile`, a test FMU: der(x) = -k x, which panics when its input `trigger` exceeds 10 (a
+//! stand-in for a model bug) and returns NaN below -10 (a model leaving its domain). It checks
+//! the adapter's panic guard and panic hook in process (`tests/panic_guard.rs`) and through the C
+//! ABI of its Linux and Windows binaries (`tests/crosscheck/test_platforms.py`). Not shipped.
+
+use exosim::model::{Model, ModelInfo};
+use exosim::ModelInterface;
+use serde::{Deserialize, Serialize};
+
+/// The decay with a planted panic. No analytic Jacobian.
+#[derive(ModelInterface, Clone, Serialize, Deserialize)]
+pub struct Fragile {
+    #[var(
+        causality = "parameter",
+        unit = "1/s",
+        start = 1.0,
+        min = 0.0,
+        description = "decay rate"
+    )]
+    k: f64,
+    #[var(
+        causality = "input",
+        unit = "1",
+        start = 0.0,
+        description = "panics above 10, NaN derivative below -10"
+    )]
+    trigger: f64,
+    #[var(
+        state,
+        unit = "1",
+        start = 1.0,
+        initial = "exact",
+        description = "the state"
+    )]
+    x: f64,
+}
+
+/// The planted panic's thresholds lie beyond the values the packer's dependency probe samples
+/// (within twice the nominal 1 of the start 0).
+impl Model for Fragile {
+    const INFO: ModelInfo = ModelInfo {
+        name: "Fragile",
+        description: "test model: a decay that panics when trigger > 10",
+        equations: &["der(x) = -k*x"],
+        default_experiment: (0.0, 1.0, 0.1),
+    };
+    fn derivatives(&self, _t: f64, dx: &mut [f64]) {
+        assert!(
+            self.trigger <= 10.0,
+            "trigger = {} went above 10",
+            self.trigger
+        );
+        dx[0] = if self.trigger < -10.0 {
+            f64::NAN
+        } else {
+            -self.k * self.x
+        };
+    }
+    fn calculate(&mut self, _t: f64) {}
+}
+
+#[cfg(feature = "fmu")]
+exosim::export_fmi2!(Fragile);
