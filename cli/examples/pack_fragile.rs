@@ -16,7 +16,7 @@ fn main() -> ExitCode {
         eprintln!("usage: pack_fragile <out dir> [platforms]");
         return ExitCode::from(2);
     };
-    let packed = Platform::parse_list(&args.next().unwrap_or_else(|| "linux64,win64".into()))
+    let packed = Platform::parse_list(&args.next().unwrap_or_else(Platform::default_list))
         .and_then(|platforms| exosim_cli::package(&[&FRAGILE], &out, &platforms));
     match packed {
         Ok(paths) => {

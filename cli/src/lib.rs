@@ -56,13 +56,24 @@ impl Platform {
 
     /// Parses a folder name (`linux64`, `win64`).
     pub fn parse(name: &str) -> Result<Self, String> {
+        let name = name.trim();
+        let known: Vec<_> = Self::ALL.iter().map(|p| p.name()).collect();
+        if name == "darwin64" {
+            return Err(format!(
+                "darwin64 (macOS) binaries are not built yet (available: {})",
+                known.join(", ")
+            ));
+        }
         Self::ALL
             .into_iter()
-            .find(|p| p.name() == name.trim())
-            .ok_or_else(|| {
-                let known: Vec<_> = Self::ALL.iter().map(|p| p.name()).collect();
-                format!("unknown platform \"{name}\" (known: {})", known.join(", "))
-            })
+            .find(|p| p.name() == name)
+            .ok_or_else(|| format!("unknown platform \"{name}\" (known: {})", known.join(", ")))
+    }
+
+    /// The comma-separated list of [`Platform::DEFAULT`].
+    pub fn default_list() -> String {
+        let names: Vec<_> = Self::DEFAULT.iter().map(|p| p.name()).collect();
+        names.join(",")
     }
 
     /// Parses a comma-separated list, e.g. `linux64,win64`.
@@ -138,14 +149,16 @@ impl Platform {
                 if !has_std {
                     return Err(format!(
                         "win64: the Rust standard library for {target} is not installed; \
-                         install it with `rustup target add {target}` ({hint})"
+                         install it with `rustup target add {target}` (or `bash ci/toolchains.sh`; \
+                         {hint})"
                     ));
                 }
                 let linker = Command::new(WIN64_LINKER).arg("--version").output();
                 if !linker.is_ok_and(|o| o.status.success()) {
                     return Err(format!(
                         "win64: the mingw-w64 linker {WIN64_LINKER} is not installed; install it \
-                         with `apt-get install gcc-mingw-w64-x86-64` ({hint})"
+                         with `apt-get install gcc-mingw-w64-x86-64` (or `bash ci/toolchains.sh`; \
+                         {hint})"
                     ));
                 }
                 Ok(())
@@ -161,6 +174,11 @@ const WIN64_LINKER: &str = "x86_64-w64-mingw32-gcc";
 /// cargo call) and returns their paths.
 pub fn build_libraries(specs: &[&FmuSpec], platform: Platform) -> Result<Vec<PathBuf>, String> {
     platform.check_toolchain()?;
+    build_checked(specs, platform)
+}
+
+/// [`build_libraries`] once the toolchain is checked.
+fn build_checked(specs: &[&FmuSpec], platform: Platform) -> Result<Vec<PathBuf>, String> {
     let root = workspace_root();
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(&cargo);
@@ -168,7 +186,9 @@ pub fn build_libraries(specs: &[&FmuSpec], platform: Platform) -> Result<Vec<Pat
     if let Some(target) = platform.rust_target() {
         cmd.args(["--target", target]);
         if platform == Platform::Win64 {
-            cmd.env("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER", WIN64_LINKER);
+            // The standard library's symbols and debug information would make each DLL 6 MB.
+            cmd.env("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER", WIN64_LINKER)
+                .env("CARGO_PROFILE_RELEASE_STRIP", "symbols");
         }
     }
     let features: Vec<String> = specs
@@ -221,7 +241,7 @@ pub fn package(
     }
     let mut binaries: Vec<Vec<PlatformBinary>> = vec![Vec::new(); specs.len()];
     for &platform in platforms {
-        let libs = build_libraries(specs, platform)?;
+        let libs = build_checked(specs, platform)?;
         for (path, per_fmu) in libs.into_iter().zip(&mut binaries) {
             per_fmu.push(PlatformBinary {
                 platform: platform.name(),

@@ -29,9 +29,9 @@ enum Cmd {
         #[arg(long)]
         check: bool,
         /// Platforms to build binaries for, comma-separated: linux64, win64 (win64 needs
-        /// `rustup target add x86_64-pc-windows-gnu` and mingw-w64).
-        #[arg(long, default_value = "linux64,win64")]
-        platforms: String,
+        /// `rustup target add x86_64-pc-windows-gnu` and mingw-w64) [default: linux64,win64].
+        #[arg(long)]
+        platforms: Option<String>,
     },
     /// List the FMUs and their interfaces.
     List {
@@ -299,6 +299,7 @@ fn main() -> ExitCode {
             check,
             platforms,
         } => {
+            let platforms = platforms.unwrap_or_else(exosim_cli::Platform::default_list);
             let platforms = match exosim_cli::Platform::parse_list(&platforms) {
                 Ok(p) => p,
                 Err(e) => {

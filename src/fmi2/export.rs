@@ -58,9 +58,13 @@ thread_local! {
 
 /// Installs (once per binary) the panic hook: a panic inside an FMI call prints nothing on the
 /// host's stderr (not even with `RUST_BACKTRACE` set); its message and location are kept for
-/// the instance's logger. Panics elsewhere (a Rust host linking the model in-process) go to
-/// the hook that was there before. Each FMU binary has its own copy of the standard library,
-/// and so its own hook: a host's hook is never replaced.
+/// the instance's logger. Panics outside FMI calls go to the hook that was there before.
+///
+/// Each FMU binary has its own copy of the standard library, and so its own hook: a C, Python or
+/// Rust host that loads the FMU's binary keeps its hook. A Rust program that links a model
+/// in-process (the tests) shares one hook with it: this one wraps the hook installed before
+/// the first FMI call (one set later replaces it). A panic while unwinding (a `Drop` that
+/// panics) aborts the process, as Rust always does.
 fn install_panic_hook() {
     static HOOK: Once = Once::new();
     HOOK.call_once(|| {
@@ -82,13 +86,19 @@ fn install_panic_hook() {
 /// Runs `f`, turning a panic into `Err` with its message and location (logged by the caller,
 /// never printed).
 fn catch_panic<R>(f: impl FnOnce() -> R + UnwindSafe) -> Result<R, String> {
-    install_panic_hook();
-    INSIDE_FMI_CALL.with(|n| n.set(n.get() + 1));
+    // `set_hook` may not be called while this thread unwinds (a host calling from a `Drop`).
+    if !std::thread::panicking() {
+        install_panic_hook();
+    }
+    let _ = CAUGHT_PANIC.try_with(|c| c.take());
+    let _ = INSIDE_FMI_CALL.try_with(|n| n.set(n.get() + 1));
     let result = catch_unwind(f);
-    INSIDE_FMI_CALL.with(|n| n.set(n.get() - 1));
+    let _ = INSIDE_FMI_CALL.try_with(|n| n.set(n.get().saturating_sub(1)));
     result.map_err(|payload| {
         CAUGHT_PANIC
-            .with(|c| c.take())
+            .try_with(|c| c.take())
+            .ok()
+            .flatten()
             .unwrap_or_else(|| panic_text(&*payload))
     })
 }
@@ -234,36 +244,40 @@ pub unsafe extern "C" fn instantiate<M: Model>(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
-    let result = catch_panic(|| {
-        if functions.is_null() {
-            return ptr::null_mut();
-        }
-        let callbacks = unsafe { *functions };
-        let Some(logger) = callbacks.logger else {
-            return ptr::null_mut();
+    if functions.is_null() {
+        return ptr::null_mut();
+    }
+    // SAFETY: a non-null callbacks pointer points to the host's struct (the standard's rule).
+    let callbacks = unsafe { *functions };
+    let Some(logger) = callbacks.logger else {
+        return ptr::null_mut();
+    };
+    let env = callbacks.componentEnvironment;
+    let name = if instance_name.is_null() {
+        c""
+    } else {
+        // SAFETY: a non-null instance name is a C string (the standard's rule).
+        unsafe { CStr::from_ptr(instance_name) }
+    };
+    let complain = |status: fmi2Status, category: &CStr, msg: &str| {
+        let text = std::ffi::CString::new(msg.replace('\0', " ")).unwrap_or_default();
+        // SAFETY: the host's logger, called with a "%s" format and one C string.
+        unsafe {
+            logger(
+                env,
+                name.as_ptr(),
+                status,
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                text.as_ptr(),
+            )
         };
-        let env = callbacks.componentEnvironment;
-        let complain = |name: &CStr, msg: &str| {
-            let text = std::ffi::CString::new(msg).unwrap_or_default();
-            unsafe {
-                logger(
-                    env,
-                    name.as_ptr(),
-                    fmi2Error,
-                    c"logStatusError".as_ptr(),
-                    c"%s".as_ptr(),
-                    text.as_ptr(),
-                )
-            };
-        };
-        let name = if instance_name.is_null() {
-            c""
-        } else {
-            unsafe { CStr::from_ptr(instance_name) }
-        };
+    };
+    let result = catch_panic(AssertUnwindSafe(|| {
         if name.is_empty() {
             complain(
-                name,
+                fmi2Error,
+                c"logStatusError",
                 "fmi2Instantiate: instanceName must be a non-empty string",
             );
             return ptr::null_mut();
@@ -273,7 +287,8 @@ pub unsafe extern "C" fn instantiate<M: Model>(
             1 => true,
             other => {
                 complain(
-                    name,
+                    fmi2Error,
+                    c"logStatusError",
                     &format!("fmi2Instantiate: fmuType = {other} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"),
                 );
                 return ptr::null_mut();
@@ -289,7 +304,8 @@ pub unsafe extern "C" fn instantiate<M: Model>(
         };
         if given != expected {
             complain(
-                name,
+                fmi2Error,
+                c"logStatusError",
                 &format!(
                     "fmi2Instantiate: GUID \"{given}\" does not match this FMU ({} {expected}); \
                      the modelDescription.xml and the binary are from different builds",
@@ -306,8 +322,15 @@ pub unsafe extern "C" fn instantiate<M: Model>(
             logging_on != fmi2False,
         ));
         Box::into_raw(inst) as fmi2Component
-    });
-    result.unwrap_or(ptr::null_mut())
+    }));
+    result.unwrap_or_else(|panic| {
+        complain(
+            fmi2Fatal,
+            c"logStatusFatal",
+            &format!("fmi2Instantiate: internal error (panic): {panic}"),
+        );
+        ptr::null_mut()
+    })
 }
 
 /// `fmi2FreeInstance`: frees the instance and every FMU state it allocated that the host did
@@ -328,7 +351,14 @@ pub unsafe extern "C" fn free_instance<M: Model>(c: fmi2Component) {
         }
         return;
     }
-    let _ = catch_panic(|| {
+    // Kept apart from the instance, to report a panic in its drop.
+    let reporter = Head {
+        tag: head.tag,
+        name: head.name.clone(),
+        logger: head.logger,
+        environment: head.environment,
+    };
+    let freed = catch_panic(|| {
         // SAFETY: `c` came from `instantiate::<M>` and is freed once, as the standard requires.
         let mut inst = unsafe { Box::from_raw(c as *mut Instance<M>) };
         for s in inst.states.drain(..) {
@@ -338,6 +368,13 @@ pub unsafe extern "C" fn free_instance<M: Model>(c: fmi2Component) {
         }
         inst.head.tag.magic = 0;
     });
+    if let Err(panic) = freed {
+        reporter.log(
+            fmi2Fatal,
+            "logStatusFatal",
+            &format!("fmi2FreeInstance: internal error (panic): {panic}"),
+        );
+    }
 }
 
 /// `fmi2SetupExperiment`.

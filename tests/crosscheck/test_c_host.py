@@ -53,10 +53,17 @@ def test_every_function_with_two_interleaved_instances(host, pid_env):
 # Integer with a range (controllerType, set to 9); NX, their number of states, is read from the
 # modelDescription's <Derivatives>.
 ABUSE_ROLES = {
+    "HydraulicCylinder": {"k": "D_bore", "u_s": "u", "y": "F", "Ti": "stroke", "controllerType": "valveOrder",
+                          "withFeedForward": "v", "x_i": "p_A", "der_x_i": "der(p_A)", "yMax": "p_S"},
     "PneumaticMotor": {"k": "N", "u_s": "u_A", "y": "tau", "Ti": "J_rotor", "controllerType": "valveOrder",
                        "withFeedForward": "reverseDirection", "x_i": "phi", "der_x_i": "der(phi)",
                        "yMax": "p_max"},
+    "HumanBody": {"k": "bodyMass", "u_s": "hip.tau_in", "y": "hip.tau", "Ti": "height", "controllerType": "legCount",
+                  "withFeedForward": "hip.tau_in2", "x_i": "hip.q_free", "der_x_i": "der(hip.q_free)",
+                  "yMax": "hip.tau_in2"},
 }
+# Their numbers of states (the host's arrays hold at most 15).
+ABUSE_STATES = {"HydraulicCylinder": 4, "PneumaticMotor": 10, "HumanBody": 6}
 
 
 @pytest.fixture(params=["PidController", *ABUSE_ROLES])
@@ -68,7 +75,7 @@ def abuse_env(request, pid_env, packed, tmp_path):
     fmu = packed / f"{model}.fmu"
     from fmpy import read_model_description
     nx = len(read_model_description(str(fmu)).derivatives)
-    assert nx == 10, nx  # PneumaticMotor: p_A, p_B, r_A, r_B, uh_A, uh_B, theta_m, omega_m, phi, tau_FB
+    assert nx == ABUSE_STATES[model], nx
     with zipfile.ZipFile(fmu) as z:
         z.extract(f"binaries/linux64/{model}.so", tmp_path)
     vrs, guid = value_references(fmu)

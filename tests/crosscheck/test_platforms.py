@@ -27,7 +27,7 @@ PLATFORMS = {"linux64": "so", "win64": "dll"}
 # What a Rust cdylib built with mingw-w64 may import: Windows system DLLs only (libgcc and
 # winpthread are linked statically; msvcrt is Windows' C runtime).
 WINDOWS_SYSTEM_DLLS = {"kernel32.dll", "ntdll.dll", "msvcrt.dll", "userenv.dll", "ws2_32.dll",
-                       "bcryptprimitives.dll", "api-ms-win-core-synch-l1-2-0.dll", "advapi32.dll"}
+                       "bcryptprimitives.dll", "api-ms-win-core-synch-l1-2-0.dll"}
 
 
 def fmi2_function_names() -> set:
@@ -37,8 +37,15 @@ def fmi2_function_names() -> set:
     return {f"fmi2{n}" for n in names}
 
 
+def model_identifier(fmu: Path) -> str:
+    """The XML's model identifier, the same for Co-Simulation and Model Exchange."""
+    md = fmpy.read_model_description(str(fmu))
+    assert md.coSimulation.modelIdentifier == md.modelExchange.modelIdentifier, fmu
+    return md.coSimulation.modelIdentifier
+
+
 def extract(fmu: Path, dest: Path, platform: str) -> Path:
-    name = f"binaries/{platform}/{fmu.stem}.{PLATFORMS[platform]}"
+    name = f"binaries/{platform}/{model_identifier(fmu)}.{PLATFORMS[platform]}"
     with zipfile.ZipFile(fmu) as z:
         z.extract(name, dest)
     return dest / name
@@ -91,9 +98,11 @@ def fragile_fmu(tmp_path_factory) -> Path:
 @pytest.mark.parametrize("model", MODELS)
 def test_every_fmu_carries_one_binary_per_platform_and_validates(packed, model):
     fmu = packed / f"{model}.fmu"
+    identifier = model_identifier(fmu)
+    assert identifier == model
     with zipfile.ZipFile(fmu) as z:
         binaries = sorted(n for n in z.namelist() if n.startswith("binaries/"))
-    assert binaries == sorted(f"binaries/{p}/{model}.{ext}" for p, ext in PLATFORMS.items()), binaries
+    assert binaries == sorted(f"binaries/{p}/{identifier}.{ext}" for p, ext in PLATFORMS.items()), binaries
     assert validate_fmu(str(fmu)) == []
 
 
@@ -207,7 +216,7 @@ def test_a_panic_reaches_the_logger_and_nothing_reaches_stderr(fragile_fmu, linu
 
 
 def test_pack_names_the_platforms_and_the_install_command_of_a_missing_toolchain(packed, tmp_path):
-    exosim = ROOT / "target" / "release" / "exosim"
+    exosim = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target")) / "release" / "exosim"
     assert exosim.exists(), exosim
     out = tmp_path / "out"
     p = subprocess.run([str(exosim), "pack", "PidController", "--check", "--platforms", "linux64", "--out", str(out)],
@@ -225,5 +234,15 @@ def test_pack_names_the_platforms_and_the_install_command_of_a_missing_toolchain
                         str(out)], capture_output=True, text=True, cwd=ROOT, env=dict(os.environ, PATH=str(bin_dir)))
     assert p.returncode != 0
     assert "apt-get install gcc-mingw-w64-x86-64" in p.stderr and "--platforms linux64" in p.stderr, p.stderr
+    # Without the Rust target (a rustc that knows no x86_64-pc-windows-gnu standard library).
+    fake_rustc = bin_dir / "fake-rustc"
+    fake_rustc.write_text("#!/bin/sh\necho 'error: no such target' >&2\nexit 1\n")
+    fake_rustc.chmod(0o755)
+    p = subprocess.run([str(exosim), "pack", "PidController", "--check", "--platforms", "win64", "--out", str(out)],
+                       capture_output=True, text=True, cwd=ROOT, env=dict(os.environ, RUSTC=str(fake_rustc)))
+    assert p.returncode != 0
+    assert "rustup target add x86_64-pc-windows-gnu" in p.stderr and "--platforms linux64" in p.stderr, p.stderr
     p = subprocess.run([str(exosim), "pack", "--platforms", "win32"], capture_output=True, text=True, cwd=ROOT)
     assert p.returncode == 2 and 'unknown platform "win32" (known: linux64, win64)' in p.stderr, p.stderr
+    p = subprocess.run([str(exosim), "pack", "--platforms", "darwin64"], capture_output=True, text=True, cwd=ROOT)
+    assert p.returncode == 2 and "darwin64 (macOS) binaries are not built yet" in p.stderr, p.stderr
