@@ -90,7 +90,10 @@ fn catch_panic<R>(f: impl FnOnce() -> R + UnwindSafe) -> Result<R, String> {
     if !std::thread::panicking() {
         install_panic_hook();
     }
-    let _ = CAUGHT_PANIC.try_with(|c| c.take());
+    let outermost = INSIDE_FMI_CALL.try_with(Cell::get).unwrap_or(0) == 0;
+    if outermost {
+        let _ = CAUGHT_PANIC.try_with(|c| c.take());
+    }
     let _ = INSIDE_FMI_CALL.try_with(|n| n.set(n.get() + 1));
     let result = catch_unwind(f);
     let _ = INSIDE_FMI_CALL.try_with(|n| n.set(n.get().saturating_sub(1)));

@@ -215,9 +215,8 @@ def test_a_panic_reaches_the_logger_and_nothing_reaches_stderr(fragile_fmu, linu
     assert p.stderr == "", p.stderr
 
 
-def test_pack_names_the_platforms_and_the_install_command_of_a_missing_toolchain(packed, tmp_path):
-    exosim = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target")) / "release" / "exosim"
-    assert exosim.exists(), exosim
+def test_pack_names_the_platforms_and_the_install_command_of_a_missing_toolchain(exosim_cli, tmp_path):
+    exosim = exosim_cli
     out = tmp_path / "out"
     p = subprocess.run([str(exosim), "pack", "PidController", "--check", "--platforms", "linux64", "--out", str(out)],
                        capture_output=True, text=True, cwd=ROOT)
