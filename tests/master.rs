@@ -267,6 +267,18 @@ struct Growth {
 /// fit of ln E(t), E = m v^2/2 + F^2/(2k), over every communication point, gives
 /// exp(slope / 2 * period).
 fn stability(algorithm: Algorithm, omega_h: f64, damping: Option<f64>, periods: f64) -> Growth {
+    stability_coupled(algorithm, omega_h, damping, periods, true)
+}
+
+/// [`stability`] with the iterative scheme's Hermite coupling on or off (off: every input held
+/// at the trapezoidal value).
+fn stability_coupled(
+    algorithm: Algorithm,
+    omega_h: f64,
+    damping: Option<f64>,
+    periods: f64,
+    hermite: bool,
+) -> Growth {
     let dir = tempfile::tempdir().unwrap();
     let mass_params: Vec<(&str, f64)> = match damping {
         Some(c) => vec![("c", c)],
@@ -292,6 +304,7 @@ fn stability(algorithm: Algorithm, omega_h: f64, damping: Option<f64>, periods: 
     system.settings.stop_time = (periods * period / h).round() * h;
     system.settings.tolerance = 1e-9;
     system.settings.max_iterations = 100;
+    system.settings.hermite_coupling = hermite;
     let order = system
         .order
         .iter()
@@ -342,18 +355,23 @@ fn stability_undamped_jacobi_grows_as_theory_iterative_conserves_gauss_seidel_bo
 
         // Trapezoidal hold (theta = 0.5) of converged iterates is the Cayley map of a skew
         // system: energy conserved exactly. Tolerance 1e-4 on the factor (iteration tolerance
-        // 1e-9).
-        let iterative = stability(ITERATIVE, omega_h, Some(0.0), 6.0);
-        println!(
-            "undamped wH = {omega_h}: iterative {:.7} per period, max E/E0 {:.7}",
-            iterative.per_period, iterative.max_energy_ratio
-        );
-        assert!(
-            (iterative.per_period - 1.0).abs() < 1e-4,
-            "iterative at wH = {omega_h}: {} per period",
-            iterative.per_period
-        );
-        assert!((iterative.max_energy_ratio - 1.0).abs() < 1e-4);
+        // 1e-9). The Mass and Spring FMUs give output derivatives and interpolate inputs, so the
+        // default iterative scheme couples them by cubic Hermite polynomials (a symmetric
+        // collocation: energy conserved to the same tolerance); the trapezoidal hold is the
+        // scheme with that coupling off.
+        for hermite in [true, false] {
+            let iterative = stability_coupled(ITERATIVE, omega_h, Some(0.0), 6.0, hermite);
+            println!(
+                "undamped wH = {omega_h}: iterative (Hermite {hermite}) {:.7} per period, max E/E0 {:.7}",
+                iterative.per_period, iterative.max_energy_ratio
+            );
+            assert!(
+                (iterative.per_period - 1.0).abs() < 1e-4,
+                "iterative (Hermite {hermite}) at wH = {omega_h}: {} per period",
+                iterative.per_period
+            );
+            assert!((iterative.max_energy_ratio - 1.0).abs() < 1e-4);
+        }
 
         // Gauss-Seidel is symplectic Euler (det 1, |lambda| = 1 for wH < 2): no growth (fit
         // within 1 %), and the energy stays within the modified-energy bound
@@ -407,23 +425,43 @@ fn stability_damped_jacobi_grows_gauss_seidel_and_iterative_match_the_monolithic
         "the body must step before the force element"
     );
 
-    // Iterative (theta = 0.5): bounded, within 2 % at wH = 0.5 and 1 % at wH = 0.25.
+    // Iterative with Hermite coupling (the default for these FMUs): bounded and within 1 % at
+    // wH = 0.5 (measured 0.08 %: the coupling error is O(H^4)).
     let it = stability(ITERATIVE, 0.5, None, 6.0);
-    let it_fine = stability(ITERATIVE, 0.25, None, 6.0);
     println!(
-        "damped: iterative {:.4} (wH = 0.5), {:.4} (wH = 0.25) per damped period",
-        it.per_damped_period, it_fine.per_damped_period
+        "damped wH = 0.5: iterative (Hermite) {:.4} per damped period ({:+.3} %)",
+        it.per_damped_period,
+        (it.per_damped_period / exact - 1.0) * 100.0
     );
     assert!(it.max_energy_ratio <= 1.0 + 1e-9, "{}", it.max_energy_ratio);
     assert!(
-        (it.per_damped_period / exact - 1.0).abs() < 2e-2,
+        (it.per_damped_period / exact - 1.0).abs() < 1e-2,
         "{}",
         it.per_damped_period
     );
+
+    // The trapezoidal hold (FMUs without input interpolation or output derivatives): bounded,
+    // within 2 % at wH = 0.5 (measured 1.9 %: O(H^2)) and 1 % at wH = 0.25.
+    let held = stability_coupled(ITERATIVE, 0.5, None, 6.0, false);
+    let held_fine = stability_coupled(ITERATIVE, 0.25, None, 6.0, false);
+    println!(
+        "damped: iterative (held) {:.4} (wH = 0.5), {:.4} (wH = 0.25) per damped period",
+        held.per_damped_period, held_fine.per_damped_period
+    );
     assert!(
-        (it_fine.per_damped_period / exact - 1.0).abs() < 1e-2,
+        held.max_energy_ratio <= 1.0 + 1e-9,
         "{}",
-        it_fine.per_damped_period
+        held.max_energy_ratio
+    );
+    assert!(
+        (held.per_damped_period / exact - 1.0).abs() < 2e-2,
+        "{}",
+        held.per_damped_period
+    );
+    assert!(
+        (held_fine.per_damped_period / exact - 1.0).abs() < 1e-2,
+        "{}",
+        held_fine.per_damped_period
     );
 }
 

@@ -29,7 +29,10 @@
 use std::time::Instant;
 
 use super::observer::{Observer, Summary};
-use super::system::{Algorithm, Component, Phase, System, SystemError, TICKS_PER_SECOND};
+use super::system::{
+    Algorithm, Component, HermiteFeed, Phase, Slave, System, SystemError, TICKS_PER_SECOND,
+};
+use crate::import::description::{Causality, ValueType};
 use crate::import::Status;
 
 /// What one call of [`System::step`] did.
@@ -144,6 +147,9 @@ impl System {
                 self.write_inputs(i)?;
             } else if hold.is_some() {
                 self.write_inputs_from(i, hold)?;
+                if !self.hermite_inputs.is_empty() {
+                    self.write_hermite_inputs(i)?;
+                }
             }
             let status = self.components[i].slave.do_step(t, h, rollback)?;
             if status == Status::Discard {
@@ -305,19 +311,43 @@ impl System {
         let stop = self.stop_ticks();
         let h_ticks = self.base_ticks.min(stop - self.ticks);
         let start_ticks = self.ticks;
+        let h = self.time_at(start_ticks + h_ticks) - self.time_at(start_ticks);
         self.save_all()?;
         let start = self.slots.clone();
         let mut iterate = start.clone();
         let mut hold = start.clone();
+        if self.hermite.is_none() {
+            self.hermite = Some(if self.settings.hermite_coupling {
+                self.find_hermite_feeds()
+            } else {
+                Vec::new()
+            });
+        }
+        let feeds = self.hermite.clone().unwrap_or_default();
+        let start_slopes = self.output_slopes(&feeds)?;
+        let mut end_slopes = start_slopes.clone();
         let mut iterations = 0;
         loop {
             iterations += 1;
             for ((h, s), y) in hold.iter_mut().zip(&start).zip(&iterate) {
                 *h = (1.0 - theta) * s + theta * y;
             }
-            let discarded = self
-                .sweep(start_ticks, h_ticks, stop, false, true, Some(&hold))?
-                .0;
+            self.hermite_inputs = feeds
+                .iter()
+                .zip(start_slopes.iter().zip(&end_slopes))
+                .map(|(f, (&d0, &d1))| {
+                    hermite_input(
+                        h,
+                        f.factor * start[f.slot] + f.offset,
+                        f.factor * d0,
+                        f.factor * iterate[f.slot] + f.offset,
+                        f.factor * d1,
+                    )
+                })
+                .collect();
+            let swept = self.sweep(start_ticks, h_ticks, stop, false, true, Some(&hold));
+            self.hermite_inputs.clear();
+            let discarded = swept?.0;
             if self.terminated.is_some() {
                 return Ok(self.terminated_step());
             }
@@ -327,6 +357,7 @@ impl System {
                     self.time_at(start_ticks)
                 )));
             }
+            end_slopes = self.output_slopes(&feeds)?;
             let change = self.scaled_difference(&iterate, &self.slots);
             iterate.copy_from_slice(&self.slots);
             if iterations > 1 && change <= 1.0 {
@@ -359,6 +390,77 @@ impl System {
         })
     }
 
+    /// The connections of Real outputs of Co-Simulation components that give output derivatives
+    /// into Real inputs of Co-Simulation components that interpolate inputs.
+    fn find_hermite_feeds(&self) -> Vec<HermiteFeed> {
+        let capable = |c: &Component| -> (bool, u32) {
+            match (&c.slave, &c.fmu.description.co_simulation) {
+                (Slave::Cs { .. }, Some(cs)) => {
+                    (cs.can_interpolate_inputs, cs.max_output_derivative_order)
+                }
+                _ => (false, 0),
+            }
+        };
+        let mut feeds = Vec::new();
+        for (receiver, c) in self.components.iter().enumerate() {
+            if !capable(c).0 {
+                continue;
+            }
+            for f in c.feeds.iter().filter(|f| f.kind == ValueType::Real) {
+                let Some((source, s)) = self.components.iter().enumerate().find(|(_, s)| {
+                    (s.real_base..s.real_base + s.real_reads.len()).contains(&f.slot)
+                }) else {
+                    continue;
+                };
+                let output_vr = s.real_reads[f.slot - s.real_base];
+                let is_output = s.fmu.description.variables.iter().any(|v| {
+                    v.value_reference == output_vr
+                        && v.value_type == ValueType::Real
+                        && v.causality == Causality::Output
+                });
+                if capable(s).1 >= 1 && is_output {
+                    feeds.push(HermiteFeed {
+                        receiver,
+                        input_vr: f.vr,
+                        source,
+                        output_vr,
+                        slot: f.slot,
+                        factor: f.factor,
+                        offset: f.offset,
+                    });
+                }
+            }
+        }
+        feeds
+    }
+
+    /// The first time derivative of each feed's source output now.
+    fn output_slopes(&mut self, feeds: &[HermiteFeed]) -> Result<Vec<f64>, SystemError> {
+        let mut slopes = Vec::with_capacity(feeds.len());
+        for f in feeds {
+            let mut d = [0.0];
+            self.components[f.source]
+                .slave
+                .instance()
+                .get_real_output_derivatives(&[f.output_vr], &[1], &mut d)?;
+            slopes.push(d[0]);
+        }
+        Ok(slopes)
+    }
+
+    /// Sets component `i`'s Hermite-coupled inputs: the start value and derivatives 1 to 3.
+    fn write_hermite_inputs(&mut self, i: usize) -> Result<(), SystemError> {
+        let feeds = self.hermite.as_deref().unwrap_or(&[]);
+        for (f, (u0, d)) in feeds.iter().zip(&self.hermite_inputs) {
+            if f.receiver != i {
+                continue;
+            }
+            let inst = self.components[i].slave.instance();
+            inst.set_real(&[f.input_vr], &[*u0])?;
+            inst.set_real_input_derivatives(&[f.input_vr; 3], &[1, 2, 3], d)?;
+        }
+        Ok(())
+    }
     #[inline(never)]
     fn step_variable(&mut self) -> Result<StepInfo, SystemError> {
         let min_ticks = Self::to_ticks(self.settings.min_step).max(2);
@@ -532,4 +634,14 @@ impl System {
         summary.simulated_time = self.time() - self.settings.start_time;
         Ok(summary)
     }
+}
+
+/// The cubic Hermite polynomial on a step of `h` seconds through the value `u0` with slope `d0`
+/// at its start and `u1` with slope `d1` at its end, as the start value and the derivatives of
+/// orders 1 to 3 there (what `fmi2SetRealInputDerivatives` takes).
+fn hermite_input(h: f64, u0: f64, d0: f64, u1: f64, d1: f64) -> (f64, [f64; 3]) {
+    let secant = (u1 - u0) / h;
+    let a2 = (3.0 * secant - 2.0 * d0 - d1) / h;
+    let a3 = (d0 + d1 - 2.0 * secant) / (h * h);
+    (u0, [d0, 2.0 * a2, 6.0 * a3])
 }

@@ -87,9 +87,14 @@ pub enum Algorithm {
     /// Components step one after the other in [`System::order`], each with the outputs its
     /// predecessors just computed.
     GaussSeidel,
-    /// Repeats each macro step with state rollback until the coupling values converge; inputs
-    /// are held at `(1 - theta) y(t) + theta y(t + H)` of the last iterate (`theta = 0.5`:
-    /// trapezoidal, `1`: implicit).
+    /// Repeats each macro step with state rollback until the coupling values converge. A
+    /// connection from an output with first derivatives (`maxOutputDerivativeOrder` >= 1) into
+    /// an FMU that interpolates its inputs (`canInterpolateInputs`) gets the cubic Hermite
+    /// polynomial through the output's values and slopes at both ends of the step (of the last
+    /// iterate), as a start value and input derivatives of orders 1 to 3
+    /// ([`Settings::hermite_coupling`]); every other input is held at
+    /// `(1 - theta) y(t) + theta y(t + H)` of the last iterate (`theta = 0.5`: trapezoidal, `1`:
+    /// implicit).
     Iterative {
         /// Weight of the end-of-step value in the held input.
         theta: f64,
@@ -147,6 +152,10 @@ pub struct Settings {
     pub min_step: f64,
     /// Largest macro step [s] ([`Algorithm::Variable`]).
     pub max_step: f64,
+    /// [`Algorithm::Iterative`]: couple a connection by cubic Hermite interpolation where its
+    /// source gives output derivatives and its receiver interpolates inputs (default); `false`
+    /// holds every input at the theta-weighted value.
+    pub hermite_coupling: bool,
 }
 
 impl Default for Settings {
@@ -160,6 +169,7 @@ impl Default for Settings {
             max_iterations: 20,
             min_step: 1e-9,
             max_step: f64::INFINITY,
+            hermite_coupling: true,
         }
     }
 }
@@ -444,7 +454,30 @@ pub struct System {
     pub(super) warnings_dropped: usize,
     /// Set when a component asked to end the simulation.
     pub(super) terminated: Option<String>,
+    /// The connections the iterative scheme couples by cubic Hermite interpolation (found at its
+    /// first step).
+    pub(super) hermite: Option<Vec<HermiteFeed>>,
+    /// During an iterative step: per Hermite feed, the input value at the step's start and its
+    /// derivatives of orders 1 to 3 for this iterate.
+    pub(super) hermite_inputs: Vec<(f64, [f64; 3])>,
     _work_dir: Option<tempfile::TempDir>,
+}
+
+/// A connection whose source gives first output derivatives (`maxOutputDerivativeOrder` >= 1)
+/// and whose receiver interpolates its inputs (`canInterpolateInputs`): the iterative scheme
+/// hands the receiver a cubic over each step instead of a held value.
+#[derive(Clone, Debug)]
+pub(super) struct HermiteFeed {
+    /// Receiving component and input.
+    pub receiver: usize,
+    pub input_vr: u32,
+    /// Source component and output; the slot it is read into.
+    pub source: usize,
+    pub output_vr: u32,
+    pub slot: usize,
+    /// The connection's linear transformation: input = factor * output + offset.
+    pub factor: f64,
+    pub offset: f64,
 }
 
 fn connector_label(comp: &str, var: &str) -> String {
@@ -872,6 +905,8 @@ impl System {
             single_rate: true,
             warnings_dropped: 0,
             terminated: None,
+            hermite: None,
+            hermite_inputs: Vec::new(),
             _work_dir: work_dir,
         };
         system.analyse_graph();

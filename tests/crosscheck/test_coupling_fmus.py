@@ -300,3 +300,41 @@ def test_fmu_state_rolls_back(request, fixture, inputs, outputs, h, tmp_path):
     assert s.get(*outputs) == after
     s.fmu.freeFMUstate(state)
     s.close()
+
+
+def test_cubic_inputs_and_output_derivatives_of_the_spring_and_the_mass(spring_fmu, mass_fmu, tmp_path):
+    """Input derivatives of orders 1 to 3 and first output derivatives (what the master's
+    iterative scheme uses for its Hermite coupling), against the closed forms: the Spring's
+    F(h) = F - k (v h + v1 h^2/2 + v2 h^3/6 + v3 h^4/24) and der(F) = -k v(h); the Mass under a
+    cubic force with c = 0, where v and x are the polynomial's integrals (1e-12 relative)."""
+    k, h, v, (v1, v2, v3) = 2e7, 1e-3, 0.3, (2.0, -50.0, 4e4)
+    s = Slave(spring_fmu, tmp_path)
+    s.init(v=v)
+    s.fmu.setRealInputDerivatives([s.vrs["v"]] * 3, [1, 2, 3], [v1, v2, v3])
+    s.fmu.doStep(0.0, h)
+    expected = -k * (v * h + v1 * h ** 2 / 2 + v2 * h ** 3 / 6 + v3 * h ** 4 / 24)
+    assert s.get("F")[0] == pytest.approx(expected, rel=1e-12)
+    v_end = v + v1 * h + v2 * h ** 2 / 2 + v3 * h ** 3 / 6
+    assert s.fmu.getRealOutputDerivatives([s.vrs["F"]], [1]) == pytest.approx([-k * v_end], rel=1e-12)
+    with pytest.raises(Exception):
+        s.fmu.setRealInputDerivatives([s.vrs["v"]], [4], [1.0])
+    with pytest.raises(Exception):
+        s.fmu.getRealOutputDerivatives([s.vrs["F"]], [2])
+    assert [m for _, m in s.messages] == [
+        "fmi2SetRealInputDerivatives: order 4 of value reference 3 is not supported (1 to 3)",
+        "fmi2GetRealOutputDerivatives: order 2 of value reference 0 is not supported (only 1)"]
+    s.close()
+
+    m, F, (f1, f2, f3) = 20.0, 30.0, (1e3, -2e5, 3e7)
+    s = Slave(mass_fmu, tmp_path)
+    s.init(c=0.0, v0=0.1, F=F)
+    s.fmu.setRealInputDerivatives([s.vrs["F"]] * 3, [1, 2, 3], [f1, f2, f3])
+    s.fmu.doStep(0.0, h)
+    x, vm = s.get("x", "v")
+    assert vm == pytest.approx(0.1 + (F * h + f1 * h ** 2 / 2 + f2 * h ** 3 / 6 + f3 * h ** 4 / 24) / m, rel=1e-12)
+    assert x == pytest.approx(0.1 * h + (F * h ** 2 / 2 + f1 * h ** 3 / 6 + f2 * h ** 4 / 24 + f3 * h ** 5 / 120) / m,
+                              rel=1e-12)
+    f_end = F + f1 * h + f2 * h ** 2 / 2 + f3 * h ** 3 / 6
+    assert s.fmu.getRealOutputDerivatives([s.vrs["v"], s.vrs["x"]], [1, 1]) == pytest.approx([f_end / m, vm],
+                                                                                             rel=1e-12)
+    s.close()

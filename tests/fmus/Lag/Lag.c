@@ -71,8 +71,8 @@ static ModelStatus set_real(Instance *i, fmi2ValueReference vr, fmi2Real value) 
 }
 
 /* The only input: u (value reference 2). */
-static fmi2Real *input_derivative(Instance *i, fmi2ValueReference vr) {
-    return vr == VR_U ? &i->d->du : NULL;
+static fmi2Real *input_derivative(Instance *i, fmi2ValueReference vr, int order) {
+    return vr == VR_U && order == 1 ? &i->d->du : NULL;
 }
 
 static void get_states(const Data *d, fmi2Real x[]) { x[0] = d->x; }
@@ -82,7 +82,7 @@ static void get_derivatives(const Data *d, fmi2Real dx[]) { dx[0] = der_x(d); }
 static fmi2Status do_step(Instance *i, fmi2Real t, fmi2Real h) {
     Data *d = i->d;
     const double z = h / d->T;
-    double phi[3];
+    double phi[PHIS];
     (void)t;
     if (!step_size_ok(i, h)) return fmi2Error;
     phis(z, phi);
@@ -101,6 +101,7 @@ const Model model = {
     .get_real = get_real,
     .set_real = set_real,
     .input_derivative = input_derivative,
+    .max_input_order = 1,
     .do_step = do_step,
     .get_states = get_states,
     .set_states = set_states,

@@ -7,16 +7,20 @@
  * m = 20 kg and c = 2000 N.s/m = 2*0.05*sqrt(2e7*20): with the Spring's k = 2e7 N/m that is the
  * damping ratio zeta = c/(2*sqrt(k*m)) = 0.05.
  *
- * Co-Simulation: EXACT integration of each fmi2DoStep(t, h) with the input F(t + s) = F + dF*s,
- * 0 <= s <= h, where dF is the order-1 input derivative of F (fmi2SetRealInputDerivatives; 0 when
- * none was set for this step). With a = c/m, v_inf = F/c (dF = 0) the closed form is
+ * Co-Simulation: EXACT integration of each fmi2DoStep(t, h) with the input
+ * F(t + s) = F + dF s + d2F s^2/2 + d3F s^3/6, 0 <= s <= h, where dF, d2F, d3F are the input
+ * derivatives of F of orders 1 to 3 (fmi2SetRealInputDerivatives; 0 when none was set for this
+ * step). With a = c/m, v_inf = F/c (dF = 0) the closed form is
  *   v(h) = v_inf + (v0 - v_inf) e^{-a h},
  *   x(h) = x0 + v_inf h + (v0 - v_inf)(1 - e^{-a h})/a,
  * and with c = 0 its limit v0 + F h/m, x0 + v0 h + F h^2/(2m). Both, and the ramp, are evaluated
  * in the equal form (Duhamel's integral; no cancellation as c -> 0, c = 0 included):
- *   v(h) = v0 e^{-a h} + (F/m) h phi_1(a h) + (dF/m) h^2 phi_2(a h)
+ *   v(h) = v0 e^{-a h} + (F/m) h phi_1(a h) + (dF/m) h^2 phi_2(a h) + (d2F/m) h^3 phi_3(a h)
+ *          + (d3F/m) h^4 phi_4(a h)
  *   x(h) = x0 + v0 h phi_1(a h) + (F/m) h^2 phi_2(a h) + (dF/m) h^3 phi_3(a h)
- * (phi_k below). With F = 0 and dF = 0 a step is v := v e^{-a h}: v(t) = v0 e^{-c t/m} to rounding.
+ *          + (d2F/m) h^4 phi_4(a h) + (d3F/m) h^5 phi_5(a h)
+ * (phi_k below). Output derivatives (order 1): der(x) = v and der(v) = (F_end - c v)/m, with F_end
+ * the input at the end of the last step (F(t + h) of its polynomial). With F = 0 and dF = 0 a step is v := v e^{-a h}: v(t) = v0 e^{-c t/m} to rounding.
  * Input derivatives hold for the next fmi2DoStep only: it resets them to 0 (an input set later with
  * fmi2SetReal alone is then held constant), so the order of fmi2SetReal and
  * fmi2SetRealInputDerivatives before a step does not matter.
@@ -37,7 +41,7 @@
 enum { VR_X, VR_DER_X, VR_V, VR_DER_V, VR_F, VR_M, VR_C, VR_X0, VR_V0, N_VR };
 
 struct Data {
-    double x, v, F, dF, m, c, x0, v0;
+    double x, v, F, dF, d2F, d3F, F_end, m, c, x0, v0;
 };
 
 static void defaults(Data *d) {
@@ -47,8 +51,8 @@ static void defaults(Data *d) {
     d->v0 = 0.1;
     d->x = d->x0;
     d->v = d->v0;
-    d->F = 0;
-    d->dF = 0;
+    d->F = d->F_end = 0;
+    d->dF = d->d2F = d->d3F = 0;
 }
 
 static void exit_initialization(Data *d) {
@@ -78,7 +82,7 @@ static ModelStatus get_real(Instance *i, fmi2ValueReference vr, fmi2Real *value)
 static ModelStatus set_real(Instance *i, fmi2ValueReference vr, fmi2Real value) {
     Data *d = i->d;
     switch (vr) {
-    case VR_F: d->F = value; break;
+    case VR_F: d->F = d->F_end = value; break;
     case VR_M: return set_checked(i, value > 0, "m", "> 0", value, &d->m);
     case VR_C: return set_checked(i, value >= 0, "c", ">= 0", value, &d->c);
     case VR_X0: d->x = d->x0 = value; break;
@@ -88,9 +92,20 @@ static ModelStatus set_real(Instance *i, fmi2ValueReference vr, fmi2Real value) 
     return MODEL_OK;
 }
 
-/* The only input with a derivative: F (value reference 4). */
-static fmi2Real *input_derivative(Instance *i, fmi2ValueReference vr) {
-    return vr == VR_F ? &i->d->dF : NULL;
+/* The only input with derivatives: F (value reference 4), orders 1 to 3. */
+static fmi2Real *input_derivative(Instance *i, fmi2ValueReference vr, int order) {
+    fmi2Real *ders[] = {&i->d->dF, &i->d->d2F, &i->d->d3F};
+    return vr == VR_F && order >= 1 && order <= 3 ? ders[order - 1] : NULL;
+}
+
+static ModelStatus output_derivative(Instance *i, fmi2ValueReference vr, fmi2Real *value) {
+    const Data *d = i->d;
+    switch (vr) {
+    case VR_X: *value = d->v; break;
+    case VR_V: *value = (d->F_end - d->c * d->v) / d->m; break;
+    default: return MODEL_UNKNOWN_VR;
+    }
+    return MODEL_OK;
 }
 
 static void get_states(const Data *d, fmi2Real x[]) {
@@ -108,16 +123,18 @@ static void get_derivatives(const Data *d, fmi2Real dx[]) {
 
 static fmi2Status do_step(Instance *i, fmi2Real t, fmi2Real h) {
     Data *d = i->d;
-    const double a = d->c / d->m, fm = d->F / d->m, sm = d->dF / d->m;
-    double phi[3], x, v;
+    const double a = d->c / d->m, f0 = d->F / d->m, f1 = d->dF / d->m, f2 = d->d2F / d->m,
+                 f3 = d->d3F / d->m;
+    double phi[PHIS], x, v;
     (void)t;
     if (!step_size_ok(i, h)) return fmi2Error;
     phis(a * h, phi);
-    x = d->x + h * (d->v * phi[0] + h * (fm * phi[1] + h * sm * phi[2]));
-    v = d->v * exp(-a * h) + h * (fm * phi[0] + h * sm * phi[1]);
+    x = d->x + h * (d->v * phi[0] + h * (f0 * phi[1] + h * (f1 * phi[2] + h * (f2 * phi[3] + h * f3 * phi[4]))));
+    v = d->v * exp(-a * h) + h * (f0 * phi[0] + h * (f1 * phi[1] + h * (f2 * phi[2] + h * f3 * phi[3])));
     d->x = x;
     d->v = v;
-    d->dF = 0;
+    d->F_end = d->F + h * (d->dF + h * (d->d2F / 2 + h * d->d3F / 6));
+    d->dF = d->d2F = d->d3F = 0;
     return fmi2OK;
 }
 
@@ -131,6 +148,8 @@ const Model model = {
     .get_real = get_real,
     .set_real = set_real,
     .input_derivative = input_derivative,
+    .max_input_order = 3,
+    .output_derivative = output_derivative,
     .do_step = do_step,
     .get_states = get_states,
     .set_states = set_states,

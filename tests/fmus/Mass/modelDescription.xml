@@ -18,6 +18,7 @@
     modelIdentifier="Mass"
     canHandleVariableCommunicationStepSize="true"
     canInterpolateInputs="true"
+    maxOutputDerivativeOrder="1"
     canGetAndSetFMUstate="true"
     canSerializeFMUstate="false"
     providesDirectionalDerivative="false"/>

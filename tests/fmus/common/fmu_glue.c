@@ -307,30 +307,48 @@ fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real x[], size
 }
 
 /* ---- Co-Simulation ---- */
-/* Input derivatives (order 1 only) for the next fmi2DoStep; all or nothing. */
+/* Input derivatives (orders 1..max_input_order) for the next fmi2DoStep; all or nothing. */
 fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t n,
                                        const fmi2Integer order[], const fmi2Real value[]) {
     Instance *i = c;
     size_t j;
     if (!model.input_derivative) return unsupported(c, "fmi2SetRealInputDerivatives");
     for (j = 0; j < n; j++) {
-        if (!model.input_derivative(i, vr[j])) {
+        if (!model.input_derivative(i, vr[j], 1)) {
             ERR(i, "fmi2SetRealInputDerivatives: value reference %u is not an input", (unsigned)vr[j]);
             return fmi2Error;
         }
-        if (order[j] != 1) {
-            ERR(i, "fmi2SetRealInputDerivatives: order %d of value reference %u is not supported (only 1)",
-                (int)order[j], (unsigned)vr[j]);
+        if (order[j] < 1 || order[j] > model.max_input_order) {
+            if (model.max_input_order == 1)
+                ERR(i, "fmi2SetRealInputDerivatives: order %d of value reference %u is not supported (only 1)",
+                    (int)order[j], (unsigned)vr[j]);
+            else
+                ERR(i, "fmi2SetRealInputDerivatives: order %d of value reference %u is not supported (1 to %d)",
+                    (int)order[j], (unsigned)vr[j], model.max_input_order);
             return fmi2Error;
         }
     }
-    for (j = 0; j < n; j++) *model.input_derivative(i, vr[j]) = value[j];
+    for (j = 0; j < n; j++) *model.input_derivative(i, vr[j], (int)order[j]) = value[j];
     return fmi2OK;
 }
+/* First derivatives of outputs (order 1 only; maxOutputDerivativeOrder="1"). */
 fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t n,
                                         const fmi2Integer order[], fmi2Real value[]) {
-    (void)vr; (void)n; (void)order; (void)value;
-    return unsupported(c, "fmi2GetRealOutputDerivatives");
+    Instance *i = c;
+    size_t j;
+    if (!model.output_derivative) return unsupported(c, "fmi2GetRealOutputDerivatives");
+    for (j = 0; j < n; j++) {
+        if (order[j] != 1) {
+            ERR(i, "fmi2GetRealOutputDerivatives: order %d of value reference %u is not supported (only 1)",
+                (int)order[j], (unsigned)vr[j]);
+            return fmi2Error;
+        }
+        if (model.output_derivative(i, vr[j], &value[j]) != MODEL_OK) {
+            ERR(i, "fmi2GetRealOutputDerivatives: value reference %u is not an output", (unsigned)vr[j]);
+            return fmi2Error;
+        }
+    }
+    return fmi2OK;
 }
 
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean noSetFMUStatePriorToCurrentPoint) {

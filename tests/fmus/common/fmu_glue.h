@@ -62,9 +62,13 @@ typedef struct {
     void (*exit_initialization)(Data *d); /* optional: the states from their start values */
     ModelStatus (*get_real)(Instance *i, fmi2ValueReference vr, fmi2Real *value);
     ModelStatus (*set_real)(Instance *i, fmi2ValueReference vr, fmi2Real value);
-    /* Optional (NULL: fmi2SetRealInputDerivatives is not supported): where the order-1 derivative
-     * of input vr goes, NULL when vr is not an input. */
-    fmi2Real *(*input_derivative)(Instance *i, fmi2ValueReference vr);
+    /* Optional (NULL: fmi2SetRealInputDerivatives is not supported): where the derivative of
+     * order 1..max_input_order of input vr goes, NULL when vr is not an input. */
+    fmi2Real *(*input_derivative)(Instance *i, fmi2ValueReference vr, int order);
+    int max_input_order;
+    /* Optional (NULL: fmi2GetRealOutputDerivatives is not supported): the first time derivative
+     * of output vr now (inputs at their values at the end of the last step). */
+    ModelStatus (*output_derivative)(Instance *i, fmi2ValueReference vr, fmi2Real *value);
     /* fmi2DoStep(t, h); i->time is the time before the step (the glue sets t + h after fmi2OK). */
     fmi2Status (*do_step)(Instance *i, fmi2Real t, fmi2Real h);
 

@@ -3,11 +3,11 @@
 
 #include "phis.h"
 
-void phis(double z, double phi[3]) {
+void phis(double z, double phi[PHIS]) {
     if (z < 1) {
         double fact = 1; /* k! */
         int k, n;
-        for (k = 1; k <= 3; k++) {
+        for (k = 1; k <= PHIS; k++) {
             double term, sum = 0;
             fact *= k;
             term = 1 / fact;
@@ -21,5 +21,7 @@ void phis(double z, double phi[3]) {
         phi[0] = -expm1(-z) / z;
         phi[1] = (1 - phi[0]) / z;
         phi[2] = (0.5 - phi[1]) / z;
+        phi[3] = (1.0 / 6 - phi[2]) / z;
+        phi[4] = (1.0 / 24 - phi[3]) / z;
     }
 }
