@@ -355,10 +355,9 @@ fn stability_undamped_jacobi_grows_as_theory_iterative_conserves_gauss_seidel_bo
 
         // Trapezoidal hold (theta = 0.5) of converged iterates is the Cayley map of a skew
         // system: energy conserved exactly. Tolerance 1e-4 on the factor (iteration tolerance
-        // 1e-9). The Mass and Spring FMUs give output derivatives and interpolate inputs, so the
-        // default iterative scheme couples them by cubic Hermite polynomials (a symmetric
-        // collocation: energy conserved to the same tolerance); the trapezoidal hold is the
-        // scheme with that coupling off.
+        // 1e-9). The Mass and Spring FMUs give output derivatives and take input derivatives up
+        // to order 3, so with Hermite coupling on the scheme couples them by cubic Hermite
+        // polynomials (a symmetric collocation: energy conserved to the same tolerance).
         for hermite in [true, false] {
             let iterative = stability_coupled(ITERATIVE, omega_h, Some(0.0), 6.0, hermite);
             println!(
@@ -425,8 +424,10 @@ fn stability_damped_jacobi_grows_gauss_seidel_and_iterative_match_the_monolithic
         "the body must step before the force element"
     );
 
-    // Iterative with Hermite coupling (the default for these FMUs): bounded and within 1 % at
-    // wH = 0.5 (measured 0.08 %: the coupling error is O(H^4)).
+    // Iterative with Hermite coupling (on for these FMUs): bounded and within 1 % at wH = 0.5
+    // (measured +0.075 %, of which about +0.07 % is the bias of the log-energy fit, which the
+    // exact solution's ln E = -2 zeta omega t - zeta sin(2 omega t) also shows over 6 periods;
+    // the held scheme's 1.9 % carries the same bias). Pinned below 0.3 %.
     let it = stability(ITERATIVE, 0.5, None, 6.0);
     println!(
         "damped wH = 0.5: iterative (Hermite) {:.4} per damped period ({:+.3} %)",
@@ -435,7 +436,7 @@ fn stability_damped_jacobi_grows_gauss_seidel_and_iterative_match_the_monolithic
     );
     assert!(it.max_energy_ratio <= 1.0 + 1e-9, "{}", it.max_energy_ratio);
     assert!(
-        (it.per_damped_period / exact - 1.0).abs() < 1e-2,
+        (it.per_damped_period / exact - 1.0).abs() < 3e-3,
         "{}",
         it.per_damped_period
     );

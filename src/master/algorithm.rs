@@ -32,7 +32,7 @@ use super::observer::{Observer, Summary};
 use super::system::{
     Algorithm, Component, HermiteFeed, Phase, Slave, System, SystemError, TICKS_PER_SECOND,
 };
-use crate::import::description::{Causality, ValueType};
+use crate::import::description::{ValueType, Variability};
 use crate::import::Status;
 
 /// What one call of [`System::step`] did.
@@ -413,12 +413,17 @@ impl System {
                     continue;
                 };
                 let output_vr = s.real_reads[f.slot - s.real_base];
-                let is_output = s.fmu.description.variables.iter().any(|v| {
-                    v.value_reference == output_vr
-                        && v.value_type == ValueType::Real
-                        && v.causality == Causality::Output
-                });
-                if capable(s).1 >= 1 && is_output {
+                let continuous = |d: &crate::import::description::ModelDescription, vr: u32| {
+                    d.variables.iter().any(|v| {
+                        v.value_reference == vr
+                            && v.value_type == ValueType::Real
+                            && v.variability == Variability::Continuous
+                    })
+                };
+                if capable(s).1 >= 1
+                    && continuous(&s.fmu.description, output_vr)
+                    && continuous(&c.fmu.description, f.vr)
+                {
                     feeds.push(HermiteFeed {
                         receiver,
                         input_vr: f.vr,

@@ -87,12 +87,13 @@ pub enum Algorithm {
     /// Components step one after the other in [`System::order`], each with the outputs its
     /// predecessors just computed.
     GaussSeidel,
-    /// Repeats each macro step with state rollback until the coupling values converge. A
-    /// connection from an output with first derivatives (`maxOutputDerivativeOrder` >= 1) into
-    /// an FMU that interpolates its inputs (`canInterpolateInputs`) gets the cubic Hermite
+    /// Repeats each macro step with state rollback until the coupling values converge. With
+    /// [`Settings::hermite_coupling`], a continuous connection from an output with first
+    /// derivatives (`maxOutputDerivativeOrder` >= 1) into an FMU that interpolates its inputs
+    /// (`canInterpolateInputs`) gets the cubic Hermite
     /// polynomial through the output's values and slopes at both ends of the step (of the last
-    /// iterate), as a start value and input derivatives of orders 1 to 3
-    /// ([`Settings::hermite_coupling`]); every other input is held at
+    /// iterate), as a start value and input derivatives of orders 1 to 3; every other input is
+    /// held at
     /// `(1 - theta) y(t) + theta y(t + H)` of the last iterate (`theta = 0.5`: trapezoidal, `1`:
     /// implicit).
     Iterative {
@@ -153,8 +154,10 @@ pub struct Settings {
     /// Largest macro step [s] ([`Algorithm::Variable`]).
     pub max_step: f64,
     /// [`Algorithm::Iterative`]: couple a connection by cubic Hermite interpolation where its
-    /// source gives output derivatives and its receiver interpolates inputs (default); `false`
-    /// holds every input at the theta-weighted value.
+    /// source gives output derivatives and its receiver interpolates inputs. Off by default:
+    /// FMI 2.0 declares no highest input-derivative order, and a receiver that takes only
+    /// order 1 would refuse orders 2 and 3 (turn it on for FMUs known to take them); off, every
+    /// input is held at the theta-weighted value.
     pub hermite_coupling: bool,
 }
 
@@ -169,7 +172,7 @@ impl Default for Settings {
             max_iterations: 20,
             min_step: 1e-9,
             max_step: f64::INFINITY,
-            hermite_coupling: true,
+            hermite_coupling: false,
         }
     }
 }
