@@ -271,7 +271,7 @@ fn stability(algorithm: Algorithm, omega_h: f64, damping: Option<f64>, periods: 
 }
 
 /// [`stability`] with the iterative scheme's Hermite coupling on or off (off: every input held
-/// at the trapezoidal value).
+/// at the trapezoidal value), set by the .ssd's `coupling` attribute.
 fn stability_coupled(
     algorithm: Algorithm,
     omega_h: f64,
@@ -293,10 +293,18 @@ fn stability_coupled(
             link("mass.x", "spring.x"),
         ],
         1.0,
-        "",
+        if hermite {
+            r#"coupling="hermite""#
+        } else {
+            r#"coupling="hold""#
+        },
         "",
     );
     let mut system = load(&path);
+    assert_eq!(
+        system.settings.hermite_coupling, hermite,
+        "the .ssd's coupling"
+    );
     let h = omega_h / OMEGA;
     let period = 2.0 * PI / OMEGA;
     system.settings.algorithm = algorithm;
@@ -304,7 +312,6 @@ fn stability_coupled(
     system.settings.stop_time = (periods * period / h).round() * h;
     system.settings.tolerance = 1e-9;
     system.settings.max_iterations = 100;
-    system.settings.hermite_coupling = hermite;
     let order = system
         .order
         .iter()

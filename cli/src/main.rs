@@ -83,6 +83,10 @@ struct RunArgs {
     /// Relative tolerance (iterations, error control, FMU integrators).
     #[arg(long)]
     tolerance: Option<f64>,
+    /// Coupling of the iterative algorithm: hold (the mean of the step's end values) or hermite
+    /// (cubic inputs from output derivatives, for FMUs that take input derivatives up to order 3).
+    #[arg(long)]
+    coupling: Option<String>,
     /// Start value, `component.variable=value` (`variable=value` for a single FMU); repeatable.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
@@ -158,6 +162,16 @@ fn run(args: RunArgs) -> Result<(), (u8, String)> {
     }
     if let Some(a) = &args.algorithm {
         s.algorithm = Algorithm::parse(a).map_err(|e| usage(e.to_string()))?;
+    }
+    match args.coupling.as_deref() {
+        None => {}
+        Some("hold") => s.hermite_coupling = false,
+        Some("hermite") => s.hermite_coupling = true,
+        Some(other) => {
+            return Err(usage(format!(
+                "--coupling {other}: known couplings are hold and hermite"
+            )))
+        }
     }
     for item in &args.set {
         let (name, value) = split_pair(item, "--set").map_err(usage)?;

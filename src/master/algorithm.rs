@@ -324,7 +324,12 @@ impl System {
             });
         }
         let feeds = self.hermite.clone().unwrap_or_default();
-        let start_slopes = self.output_slopes(&feeds)?;
+        // The slopes at the end of the previous step are those at this step's start (read right
+        // after its fmi2DoStep, as the standard relates them).
+        let start_slopes = match self.hermite_slopes.take() {
+            Some((ticks, slopes)) if ticks == start_ticks => slopes,
+            _ => self.output_slopes(&feeds)?,
+        };
         let mut end_slopes = start_slopes.clone();
         let mut iterations = 0;
         loop {
@@ -375,6 +380,7 @@ impl System {
             }
             self.restore_all(&start)?;
         }
+        self.hermite_slopes = Some((start_ticks + h_ticks, end_slopes));
         // Inputs for the next step's first iterate are the converged end values.
         for i in 0..self.components.len() {
             self.write_inputs(i)?;

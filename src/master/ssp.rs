@@ -233,6 +233,9 @@ pub struct MasterSettings {
     pub min_step: Option<f64>,
     /// `maxStep`: largest communication step, in s; > 0.
     pub max_step: Option<f64>,
+    /// `coupling` of the iterative algorithm: `hold` (the theta-weighted held value) or
+    /// `hermite` (cubic Hermite inputs where the FMUs allow them); `Some(true)` for `hermite`.
+    pub hermite_coupling: Option<bool>,
     /// `order`: component names (whitespace separated in the file) in stepping order.
     pub order: Vec<String>,
     /// `Rate component factor` children: the component takes `factor` (>= 1) sub-steps per
@@ -841,13 +844,14 @@ fn find_master(
 }
 
 fn parse_master(doc: &Doc, master: &Node) -> Result<MasterSettings, SspError> {
-    const KNOWN: [&str; 7] = [
+    const KNOWN: [&str; 8] = [
         "algorithm",
         "stepSize",
         "tolerance",
         "maxIterations",
         "minStep",
         "maxStep",
+        "coupling",
         "order",
     ];
     if let Some((key, value)) = master
@@ -868,7 +872,14 @@ fn parse_master(doc: &Doc, master: &Node) -> Result<MasterSettings, SspError> {
         }
         a => a.map(|a| a.trim().to_string()),
     };
+    let hermite_coupling = match master.attr("coupling").map(str::trim) {
+        None => None,
+        Some("hermite") => Some(true),
+        Some("hold") => Some(false),
+        Some(other) => return Err(doc.bad_value(master, "coupling", other, "hold or hermite")),
+    };
     let settings = MasterSettings {
+        hermite_coupling,
         algorithm,
         step_size: doc.opt_positive(master, "stepSize")?,
         tolerance: doc.opt_positive(master, "tolerance")?,
@@ -1674,7 +1685,7 @@ mod tests {
           <ssc:Annotation type="com.example.other"><Master algorithm="ignored"/></ssc:Annotation>
           <ssc:Annotation type="org.exosim.master">
             <ex:Master xmlns:ex="urn:exosim" algorithm="gauss-seidel" stepSize="1e-3" tolerance="1e-6"
-                maxIterations="10" minStep="1e-6" maxStep="0.01" order=" c  c ">
+                maxIterations="10" minStep="1e-6" maxStep="0.01" coupling="hermite" order=" c  c ">
               <ex:Rate component="c" factor="10"/>
             </ex:Master>
           </ssc:Annotation>
@@ -1686,6 +1697,7 @@ mod tests {
             step_size: Some(1e-3),
             tolerance: Some(1e-6),
             max_iterations: Some(10),
+            hermite_coupling: Some(true),
             min_step: Some(1e-6),
             max_step: Some(0.01),
             order: vec!["c".into(), "c".into()],
@@ -1718,6 +1730,7 @@ mod tests {
             (r#"<Master stepSize="-1"/>"#, "stepSize"),
             (r#"<Master stepSize="fast"/>"#, "\"fast\""),
             (r#"<Master maxIterations="-2"/>"#, "maxIterations"),
+            (r#"<Master coupling="cubic"/>"#, "coupling"),
             (r#"<Master stepsize="1"/>"#, "stepsize"),
             (r#"<Master minStep="1" maxStep="0.1"/>"#, "minStep"),
             (

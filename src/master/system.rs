@@ -463,6 +463,8 @@ pub struct System {
     /// During an iterative step: per Hermite feed, the input value at the step's start and its
     /// derivatives of orders 1 to 3 for this iterate.
     pub(super) hermite_inputs: Vec<(f64, [f64; 3])>,
+    /// The Hermite feeds' output slopes at the end of the last iterative step, and its tick.
+    pub(super) hermite_slopes: Option<(i64, Vec<f64>)>,
     _work_dir: Option<tempfile::TempDir>,
 }
 
@@ -622,6 +624,9 @@ impl System {
         }
         if let Some(n) = settings_src.max_iterations {
             settings.max_iterations = n;
+        }
+        if let Some(hermite) = settings_src.hermite_coupling {
+            settings.hermite_coupling = hermite;
         }
         if let Some(h) = settings_src.min_step {
             settings.min_step = h;
@@ -910,6 +915,7 @@ impl System {
             terminated: None,
             hermite: None,
             hermite_inputs: Vec::new(),
+            hermite_slopes: None,
             _work_dir: work_dir,
         };
         system.analyse_graph();
