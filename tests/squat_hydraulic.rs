@@ -302,7 +302,7 @@ fn the_iterative_scheme_at_1ms_matches_the_monolithic_reference_within_1_percent
     let err = errors(&cosim, &fine);
     for (name, e) in SIGNALS.iter().zip(&err) {
         println!(
-            "Gauss-Seidel H = 1 ms vs monolithic, {name}: {:.3} % of its range",
+            "iterative H = 1 ms vs monolithic, {name}: {:.3} % of its range",
             100.0 * e
         );
     }
