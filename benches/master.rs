@@ -7,7 +7,7 @@
 //! FMI calls and the difference is the master's own bookkeeping.
 //!
 //! Before the criterion groups it prints, per instance count, one line in the peers' format from
-//! a plain timed loop of 1e5 steps on fresh systems (best of 3):
+//! a plain timed loop of 1e5 steps on fresh systems (best of 7):
 //! `exosim instances=N steps=S ns_per_fmu_step=X`. With `--summary` it prints only those.
 //! The criterion times are per macro step; divide by the instance count for ns per FMU-step
 //! (the group's throughput is set to the instance count, so criterion also reports FMU-steps/s).
@@ -28,7 +28,7 @@ use exosim::master::{Algorithm, System, SystemOptions};
 
 const H: f64 = 1e-3;
 const SUMMARY_STEPS: usize = 100_000;
-const REPETITIONS: usize = 3;
+const REPETITIONS: usize = 7;
 
 /// An `.ssp` of `n` unconnected Dahlquist components `d0..d{n-1}` in `dir`.
 fn system_file(dir: &Path, fmu: &Path, n: usize) -> PathBuf {
@@ -86,7 +86,7 @@ fn load(ssp: &Path, n: usize, steps: f64, k: f64) -> System {
     system
 }
 
-/// Best of 3 plain loops of [`SUMMARY_STEPS`] steps on fresh systems (k = 1, as the peers).
+/// Best of 7 plain loops of [`SUMMARY_STEPS`] steps on fresh systems (k = 1, as the peers).
 fn summary(ssp: &Path, n: usize) {
     let mut best = f64::INFINITY;
     for _ in 0..REPETITIONS {

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Per FMU-step cost of the exosim master beside its peers, in one run, as a Markdown table.
 # Dahlquist C FMU (tests/fmus/Dahlquist), 1 and 4 unconnected instances, H = 1e-3, 1e5 steps
-# (libcosim: 2e4), each step doStep on every instance then getReal of x; best of 3 each.
+# (libcosim: 2e4), each step doStep on every instance then getReal of x; best of 7 each.
 #   exosim      - benches/master.rs --summary (System::step, Jacobi)
 #   fmpy_python - Python loop over fmpy.fmi2.FMU2Slave   } tests/crosscheck/bench_peers.py
 #   libcosim    - libcosimpy                             }

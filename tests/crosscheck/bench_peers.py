@@ -1,6 +1,6 @@
 """The peers of exosim's master benchmark: the per-FMU-step cost of other masters on the Dahlquist
 FMU (tests/fmus/Dahlquist), with 1 and 4 unconnected instances, H = 1e-3; each step is doStep on
-every instance, then getReal of x on every instance. Best of 3 repetitions, fresh instances each.
+every instance, then getReal of x on every instance. Best of 7 repetitions, fresh instances each.
   fmpy_python - a Python loop over fmpy.fmi2.FMU2Slave (doStep + getReal)
   libcosim    - libcosimpy 0.0.6 (C++ libcosim, fixed-step Jacobi on its thread pool; integer
                 nanoseconds); at most 20000 steps (about 30 us per macro step), normalised per
@@ -21,7 +21,7 @@ from foreign_fmus import FMUS, build_c_fmu, fmi_headers  # noqa: E402
 
 H = 1e-3
 NS = 1_000_000_000
-REPETITIONS = 3
+REPETITIONS = 7
 LIBCOSIM_MAX_STEPS = 20_000
 
 

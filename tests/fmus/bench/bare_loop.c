@@ -1,6 +1,6 @@
 /* The floor of a co-simulation master's per-step cost: a bare C loop over N Dahlquist CS
  * instances (dlopen'ed), each step fmi2DoStep on every instance and then fmi2GetReal of x on
- * every instance, H = 1e-3. Nothing is connected. Best of 3 repetitions, each on fresh instances.
+ * every instance, H = 1e-3. Nothing is connected. Best of 7 repetitions, each on fresh instances.
  * Usage: bare_loop <Dahlquist.so> <instances> [steps = 100000] [guid]
  * Prints: bare_c instances=N steps=S ns_per_fmu_step=X
  * Build: gcc -std=c99 -D_POSIX_C_SOURCE=200809L -O2 -Wall -Wextra -Werror -I<fmpy/c-code>
@@ -86,7 +86,7 @@ int main(int argc, char **argv) {
     terminate = (fmi2TerminateTYPE *)sym("fmi2Terminate");
     freeInstance = (fmi2FreeInstanceTYPE *)sym("fmi2FreeInstance");
 
-    for (rep = 0; rep < 3; rep++) {
+    for (rep = 0; rep < 7; rep++) {
         double t0, dt;
         for (i = 0; i < n; i++) {
             char name[16];
