@@ -1,5 +1,6 @@
 //! Co-simulation error of the squat system (seed 000) against its monolithic reference, versus
-//! the communication step, for the Jacobi, Gauss-Seidel and iterative algorithms:
+//! the communication step, for the Jacobi, Gauss-Seidel and iterative algorithms (the last also
+//! with Hermite coupling):
 //! `cargo run --release --example squat_hydraulic_accuracy` (after `exosim pack`). Prints, per
 //! algorithm and step, the largest error of the three actuator forces over the first 2 s,
 //! relative to each force's range (the largest of the three), and of the knee angle.
@@ -30,10 +31,15 @@ fn main() {
     };
     println!("| algorithm | H [s] | forces F1-F3 (largest) | knee angle |");
     println!("|---|---|---:|---:|");
-    for algorithm in ["jacobi", "gauss-seidel", "iterative"] {
+    for algorithm in ["jacobi", "gauss-seidel", "iterative", "iterative+hermite"] {
         for h in [1e-4, 1e-3, 1e-2] {
             let mut system = master::load(&ssp, &SystemOptions::default()).unwrap();
-            system.settings.algorithm = Algorithm::parse(algorithm).unwrap();
+            let (name, hermite) = match algorithm.split_once('+') {
+                Some((name, _)) => (name, true),
+                None => (algorithm, false),
+            };
+            system.settings.algorithm = Algorithm::parse(name).unwrap();
+            system.settings.hermite_coupling = hermite;
             system.settings.step_size = h;
             system.settings.stop_time = stop;
             let names: Vec<String> = SIGNALS.iter().map(|s| s.to_string()).collect();

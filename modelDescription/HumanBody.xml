@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="HumanBody" guid="{59211ad6-fb4b-574c-5069-be8288355151}" description="Sagittal-plane human body: shank, thigh and HAT (head, arms, trunk) on fixed feet, with ankle, knee and hip joints each driven by a motion law (inverse dynamics: the torques the motion needs) or free (forward dynamics from actuator torques). Segment values from body mass, height and sex (de Leva 1996, Winter/Dempster or slender rods), optional exoskeleton link masses, three linear actuators with attachment points scaled with height." generationTool="exosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="HumanBody" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
-  <CoSimulation modelIdentifier="HumanBody" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
+  <CoSimulation modelIdentifier="HumanBody" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="HydraulicCylinder" guid="{27db9115-0ef9-fee2-39cc-2e9a37b38bfe}" description="Double-acting hydraulic cylinder with compressible oil (entrained air), a critically lapped 4/3 proportional valve with spool dynamics, laminar leakage, Stribeck/Coulomb/viscous seal friction and push-only end stops. Force-element causality: inputs valve command, rod position and velocity; output rod force." generationTool="exosim 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="HydraulicCylinder" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
-  <CoSimulation modelIdentifier="HydraulicCylinder" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
+  <CoSimulation modelIdentifier="HydraulicCylinder" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>

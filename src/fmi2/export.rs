@@ -33,7 +33,7 @@ pub const SERIALIZED_MAGIC: &[u8; 8] = b"exosimSS";
 /// (u16, little endian) and the FMU's 16-byte interface hash (little endian, the GUID's
 /// number); the body is the saved data in the `postcard` encoding (every `f64` as its 8 bytes,
 /// so every value, NaN and infinities included, round-trips bit for bit).
-pub const SERIALIZED_VERSION: u16 = 1;
+pub const SERIALIZED_VERSION: u16 = 2;
 const HEADER_LEN: usize = 8 + 2 + 16;
 
 /// The tag of model `M`'s instances or states.
@@ -933,31 +933,41 @@ pub unsafe extern "C" fn get_nominals_of_continuous_states<M: Model>(
 
 // ---- Co-Simulation ----
 
-/// `fmi2SetRealInputDerivatives`: not offered (`canInterpolateInputs="false"`).
+/// `fmi2SetRealInputDerivatives` (orders 1 to 3, continuous Real inputs; see
+/// [`Instance::set_real_input_derivatives`]).
 pub unsafe extern "C" fn set_real_input_derivatives<M: Model>(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _n: usize,
-    _order: *const fmi2Integer,
-    _values: *const fmi2Real,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    order: *const fmi2Integer,
+    values: *const fmi2Real,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2SetRealInputDerivatives", mask::ANY, |inst| {
-        inst.check_kind("fmi2SetRealInputDerivatives", true)?;
-        Err("fmi2SetRealInputDerivatives: this FMU does not interpolate inputs (canInterpolateInputs=\"false\")".into())
+    const F: &str = "fmi2SetRealInputDerivatives";
+    guarded::<M>(c, F, mask::SET, |inst| {
+        inst.check_kind(F, true)?;
+        let vr = unsafe { arr(vr, n, "fmi2SetRealInputDerivatives: vr") }?;
+        let order = unsafe { arr(order, n, "fmi2SetRealInputDerivatives: order") }?;
+        let values = unsafe { arr(values, n, "fmi2SetRealInputDerivatives: value") }?;
+        inst.set_real_input_derivatives(vr, order, values)
     })
 }
 
-/// `fmi2GetRealOutputDerivatives`: not offered (`maxOutputDerivativeOrder="0"`).
+/// `fmi2GetRealOutputDerivatives` (order 1, Real outputs; see
+/// [`Instance::get_real_output_derivatives`]).
 pub unsafe extern "C" fn get_real_output_derivatives<M: Model>(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _n: usize,
-    _order: *const fmi2Integer,
-    _values: *mut fmi2Real,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    order: *const fmi2Integer,
+    values: *mut fmi2Real,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2GetRealOutputDerivatives", mask::ANY, |inst| {
-        inst.check_kind("fmi2GetRealOutputDerivatives", true)?;
-        Err("fmi2GetRealOutputDerivatives: this FMU provides no output derivatives (maxOutputDerivativeOrder=\"0\")".into())
+    const F: &str = "fmi2GetRealOutputDerivatives";
+    guarded::<M>(c, F, mask::GET, |inst| {
+        inst.check_kind(F, true)?;
+        let vr = unsafe { arr(vr, n, "fmi2GetRealOutputDerivatives: vr") }?;
+        let order = unsafe { arr(order, n, "fmi2GetRealOutputDerivatives: order") }?;
+        let values = unsafe { arr_mut(values, n, "fmi2GetRealOutputDerivatives: value") }?;
+        inst.get_real_output_derivatives(vr, order, values)
     })
 }
 

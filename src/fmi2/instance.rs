@@ -101,6 +101,12 @@ pub struct Snapshot<M: Model> {
     /// Whether the last `fmi2DoStep` was discarded (what `fmi2GetStatus(fmi2DoStepStatus)`
     /// reports travels with the state).
     pub last_step_discarded: bool,
+    /// Per Real input (declaration order): the derivatives of orders 1 to 3 set by
+    /// `fmi2SetRealInputDerivatives` for the next `fmi2DoStep` (zero: the input is held).
+    pub input_derivatives: Vec<[f64; 3]>,
+    /// Per Real input: its rate of change now (what `fmi2GetRealOutputDerivatives` uses): the
+    /// order-1 derivative set, or the polynomial's slope at the end of the last step.
+    pub input_rates: Vec<f64>,
 }
 
 impl<M: Model> Snapshot<M> {
@@ -115,6 +121,8 @@ impl<M: Model> Snapshot<M> {
             next_first_step: 0.0,
             last_successful_time: 0.0,
             last_step_discarded: false,
+            input_derivatives: vec![[0.0; 3]; real_inputs::<M>().len()],
+            input_rates: vec![0.0; real_inputs::<M>().len()],
         }
     }
 }
@@ -744,14 +752,37 @@ impl<M: Model> Instance<M> {
             }
         }
         let rtol = self.effective_tolerance();
-        match solver::integrate(
+        let inputs = real_inputs::<M>();
+        let driven: Vec<solver::InputPolynomial> = inputs
+            .iter()
+            .zip(&self.data.input_derivatives)
+            .filter(|(_, d)| d.iter().any(|&x| x != 0.0))
+            .map(|(&vr, &derivatives)| solver::InputPolynomial {
+                vr,
+                value: self.data.model.get_real(vr).unwrap_or(0.0),
+                derivatives,
+            })
+            .collect();
+        match solver::integrate_driven(
+            M::INTEGRATOR,
             &mut self.data.model,
             t,
             end,
             super::instance_tolerance(rtol),
             self.data.next_first_step,
+            &driven,
         ) {
             Ok(report) => {
+                // The inputs now hold their polynomials' end values; their rates are the end
+                // slopes, and the derivatives are used up (the next step holds the inputs unless
+                // new ones are set).
+                for (k, &vr) in inputs.iter().enumerate() {
+                    self.data.input_rates[k] = driven
+                        .iter()
+                        .find(|p| p.vr == vr)
+                        .map_or(0.0, |p| p.rate_at(h));
+                    self.data.input_derivatives[k] = [0.0; 3];
+                }
                 self.data.time = end;
                 self.data.last_successful_time = end;
                 if report.last_step > 0.0 {
@@ -873,6 +904,98 @@ impl<M: Model> Instance<M> {
         } else {
             jacobian_fd(&model, self.data.time)
         }
+    }
+
+    /// `fmi2SetRealInputDerivatives`: derivatives of orders 1 to 3 of continuous Real inputs at
+    /// the current communication point. Over the next `fmi2DoStep` each such input follows
+    /// `u + d1 s + d2 s^2/2 + d3 s^3/6` (`s` the time since the step's start; FMI 2.0 section
+    /// 4.2.1), and holds its end value afterwards; the derivatives are used up by that step.
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Outcome {
+        const F: &str = "fmi2SetRealInputDerivatives";
+        let inputs = real_inputs::<M>();
+        let mut at = Vec::with_capacity(vrs.len());
+        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
+            let v = self.expect_kind(F, vr, VariableType::Real)?;
+            let Some(k) = inputs.iter().position(|&i| i == vr) else {
+                return Err(format!("{F}: {} is not a Real input", v.name));
+            };
+            if v.variability != crate::model::Variability::Continuous {
+                return Err(format!(
+                    "{F}: {} is a discrete input; only continuous inputs are interpolated",
+                    v.name
+                ));
+            }
+            if !(1..=3).contains(&order) {
+                return Err(format!(
+                    "{F}: order {order} for {} is not supported (orders 1 to 3)",
+                    v.name
+                ));
+            }
+            if !value.is_finite() {
+                return Err(format!(
+                    "{F}: derivative of order {order} of {} = {value} is not finite",
+                    v.name
+                ));
+            }
+            at.push((k, order as usize - 1, value));
+        }
+        for (k, order, value) in at {
+            self.data.input_derivatives[k][order] = value;
+            if order == 0 {
+                self.data.input_rates[k] = value;
+            }
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetRealOutputDerivatives` (order 1): `dy/dt = dy/dx dx/dt + dy/du du/dt` from the
+    /// model's Jacobian at the current time, states and inputs, with the inputs' current rates
+    /// (after a step: the slopes of their polynomials at its end; zero for held inputs).
+    pub fn get_real_output_derivatives(
+        &self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &mut [f64],
+    ) -> Outcome {
+        const F: &str = "fmi2GetRealOutputDerivatives";
+        let outputs = real_outputs::<M>();
+        let n = M::N_STATES;
+        let mut rows = Vec::with_capacity(vrs.len());
+        for (&vr, &order) in vrs.iter().zip(orders) {
+            let v = self.expect_kind(F, vr, VariableType::Real)?;
+            let Some(r) = outputs.iter().position(|&o| o == vr) else {
+                return Err(format!("{F}: {} is not a Real output", v.name));
+            };
+            if order != 1 {
+                return Err(format!(
+                    "{F}: order {order} for {} is not supported (maxOutputDerivativeOrder=\"1\")",
+                    v.name
+                ));
+            }
+            rows.push(n + r);
+        }
+        let jac = self.jacobian();
+        let mut model = self.data.model.clone();
+        model.calculate(self.data.time);
+        let mut dx = vec![0.0; n];
+        model.derivatives(self.data.time, &mut dx);
+        for (out, &row) in values.iter_mut().zip(&rows) {
+            let from_states: f64 = (0..n).map(|j| jac.get(row, j) * dx[j]).sum();
+            let from_inputs: f64 = self
+                .data
+                .input_rates
+                .iter()
+                .enumerate()
+                .map(|(k, rate)| jac.get(row, n + k) * rate)
+                .sum();
+            *out = from_states + from_inputs;
+        }
+        Ok(fmi2Status::fmi2OK)
     }
 
     /// `fmi2GetDirectionalDerivative`: `dv_unknown = J[unknown, known] * dv_known`.

@@ -75,10 +75,57 @@ pub fn integrate_with<M: Model>(
     rtol: f64,
     first_step: f64,
 ) -> Result<StepReport, String> {
+    integrate_driven(method, model, t0, t1, rtol, first_step, &[])
+}
+
+/// A Real input given over a step as a cubic in the time `s` since the step's start:
+/// `value + d1 s + d2 s^2/2 + d3 s^3/6` (the derivatives of orders 1 to 3 at the start, as
+/// `fmi2SetRealInputDerivatives` gives them).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InputPolynomial {
+    /// Value reference of the input.
+    pub vr: u32,
+    /// Value at the step's start.
+    pub value: f64,
+    /// Derivatives of orders 1, 2, 3 at the step's start.
+    pub derivatives: [f64; 3],
+}
+
+impl InputPolynomial {
+    /// The input `s` seconds after the step's start.
+    pub fn at(&self, s: f64) -> f64 {
+        let [d1, d2, d3] = self.derivatives;
+        self.value + s * (d1 + s * (d2 / 2.0 + s * d3 / 6.0))
+    }
+
+    /// Its rate of change `s` seconds after the step's start.
+    pub fn rate_at(&self, s: f64) -> f64 {
+        let [d1, d2, d3] = self.derivatives;
+        d1 + s * (d2 + s * d3 / 2.0)
+    }
+}
+
+/// [`integrate_with`] with the `inputs` following their polynomials over the interval (set on
+/// the model at every evaluation); on success they hold their values at `t1`.
+pub fn integrate_driven<M: Model>(
+    method: Method,
+    model: &mut M,
+    t0: f64,
+    t1: f64,
+    rtol: f64,
+    first_step: f64,
+    inputs: &[InputPolynomial],
+) -> Result<StepReport, String> {
     let n = M::N_STATES;
     if n == 0 || t1 <= t0 {
         return Ok(StepReport::default());
     }
+    let drive = |m: &mut M, t: f64| {
+        for p in inputs {
+            m.set_real(p.vr, p.at(t - t0));
+        }
+    };
+    drive(model, t0);
     let mut x0 = vec![0.0; n];
     model.get_states(&mut x0);
     let atol: Vec<f64> = M::STATE_VRS
@@ -95,6 +142,7 @@ pub fn integrate_with<M: Model>(
     let work = RefCell::new((model.clone(), probe, (t0, x0.clone())));
     let rhs = |t: f64, x: &[f64], y: &mut [f64]| {
         let mut w = work.borrow_mut();
+        drive(&mut w.0, t);
         w.0.set_states(x);
         w.0.derivatives(t, y);
     };
@@ -102,6 +150,7 @@ pub fn integrate_with<M: Model>(
         let mut guard = work.borrow_mut();
         let (m, jac, at) = &mut *guard;
         if at.0 != t || at.1 != x {
+            drive(m, t);
             m.set_states(x);
             m.jacobian(t, jac);
             at.0 = t;
@@ -123,6 +172,7 @@ pub fn integrate_with<M: Model>(
     };
     let (_, y, report) = solve(method, &problem, &mut |_, _, _| Ok(None))?;
     model.set_states(&y);
+    drive(model, t1);
     Ok(report)
 }
 

@@ -229,8 +229,8 @@ pub fn model_description<M: Model>() -> Result<String, String> {
     let mut cs = vec![
         ("modelIdentifier", info.name.to_string()),
         ("canHandleVariableCommunicationStepSize", "true".into()),
-        ("canInterpolateInputs", "false".into()),
-        ("maxOutputDerivativeOrder", "0".into()),
+        ("canInterpolateInputs", "true".into()),
+        ("maxOutputDerivativeOrder", "1".into()),
     ];
     cs.extend(common.iter().cloned());
     empty(&mut w, "CoSimulation", &cs);

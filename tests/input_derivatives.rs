@@ -1,0 +1,194 @@
+//! fmi2SetRealInputDerivatives and fmi2GetRealOutputDerivatives of the adapter, on the
+//! HydraulicCylinder CS FMU: a valve ramp u = 2 t given as (u, du/dt) at each communication
+//! point of H = 1e-2 s agrees with the model integrated under the continuous ramp, where held
+//! inputs are visibly worse; a cubic given by orders 1 to 3 likewise; the output derivative is
+//! dF/dx dx/dt + dF/du du/dt; bad orders and non-inputs are refused.
+
+mod common;
+
+use common::{vr, Fmu};
+use exosim::fmi2::abi::fmi2Status::*;
+use exosim::fmi2::export as x;
+use exosim::model::solver::{integrate_driven, InputPolynomial};
+use exosim::model::{Model, ModelInterface};
+use hydraulic_cylinder::HydraulicCylinder as Cyl;
+
+const H: f64 = 1e-2;
+const N: usize = 40;
+
+/// The valve command over the run and its derivatives of orders 1 to 3 at `t`.
+type Law = fn(f64) -> (f64, [f64; 3]);
+
+fn ramp(t: f64) -> (f64, [f64; 3]) {
+    (2.0 * t, [2.0, 0.0, 0.0])
+}
+
+/// u = 0.3 + 4 t - 20 t^2 + 30 t^3 (inside the valve's -1..1 over 0.4 s).
+fn cubic(t: f64) -> (f64, [f64; 3]) {
+    (
+        0.3 + t * (4.0 + t * (-20.0 + 30.0 * t)),
+        [4.0 + t * (-40.0 + 90.0 * t), -40.0 + 180.0 * t, 180.0],
+    )
+}
+
+/// F at the communication points with the input following `law` continuously (rtol 1e-12).
+fn reference(law: Law) -> Vec<f64> {
+    let mut m = Cyl {
+        x: 0.025,
+        ..Cyl::default()
+    };
+    m.initialize(0.0).unwrap();
+    let u = vr::<Cyl>("u");
+    let (mut first, mut out) = (0.0, vec![]);
+    for i in 0..N {
+        let t = i as f64 * H;
+        let (value, derivatives) = law(t);
+        let p = InputPolynomial {
+            vr: u,
+            value,
+            derivatives,
+        };
+        let r = integrate_driven(Cyl::INTEGRATOR, &mut m, t, t + H, 1e-12, first, &[p]).unwrap();
+        first = r.last_step;
+        m.calculate(t + H);
+        out.push(m.get_real(vr::<Cyl>("F")).unwrap());
+    }
+    out
+}
+
+/// F at the communication points of the CS FMU given (u, derivatives up to `order`) per step.
+fn run_fmu(law: Law, order: usize) -> Vec<f64> {
+    let f = Fmu::<Cyl>::initialized(true, &[("x", 0.025)], &[]);
+    let u = vr::<Cyl>("u");
+    let mut out = vec![];
+    for i in 0..N {
+        let t = i as f64 * H;
+        let (value, d) = law(t);
+        assert_eq!(f.set("u", value), fmi2OK);
+        for (k, dk) in d.iter().enumerate().take(order) {
+            let ord = k as i32 + 1;
+            let st = unsafe { x::set_real_input_derivatives::<Cyl>(f.c, &u, 1, &ord, dk) };
+            assert_eq!(st, fmi2OK, "{:?}", f.messages());
+        }
+        assert_eq!(f.step(t, H), fmi2OK, "{:?}", f.messages());
+        out.push(f.get("F"));
+    }
+    out
+}
+
+fn error_of_peak(f: &[f64], reference: &[f64]) -> (f64, f64) {
+    let peak = reference.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    let err = f
+        .iter()
+        .zip(reference)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    (err / peak, peak)
+}
+
+#[test]
+fn a_valve_ramp_given_as_value_and_slope_matches_the_continuous_ramp() {
+    let reference = reference(ramp);
+    let (ramped, peak) = error_of_peak(&run_fmu(ramp, 1), &reference);
+    let (held, _) = error_of_peak(&run_fmu(ramp, 0), &reference);
+    println!(
+        "peak force {peak:.1} N; error of the peak: (u, du/dt) {ramped:.2e}, held u {held:.2e}"
+    );
+    assert!(
+        ramped <= 1e-6,
+        "ramped inputs: {ramped:e} of the peak force off"
+    );
+    assert!(
+        held > 1e3 * ramped,
+        "held inputs should be visibly worse: {held:e}"
+    );
+}
+
+#[test]
+fn a_cubic_given_by_orders_one_to_three_matches_the_continuous_cubic() {
+    let reference = reference(cubic);
+    let (cubic3, peak) = error_of_peak(&run_fmu(cubic, 3), &reference);
+    let (linear, _) = error_of_peak(&run_fmu(cubic, 1), &reference);
+    println!(
+        "peak force {peak:.1} N; error of the peak: orders 1-3 {cubic3:.2e}, order 1 {linear:.2e}"
+    );
+    assert!(
+        cubic3 <= 1e-6,
+        "cubic inputs: {cubic3:e} of the peak force off"
+    );
+    assert!(
+        linear > 10.0 * cubic3,
+        "order 1 alone should be worse: {linear:e}"
+    );
+}
+
+#[test]
+fn output_derivatives_are_the_jacobian_times_the_state_and_input_rates() {
+    let (u, force) = (vr::<Cyl>("u"), vr::<Cyl>("F"));
+    let slope = 2.0;
+    let make = || {
+        let f = Fmu::<Cyl>::initialized(true, &[("x", 0.025), ("u", 0.3)], &[]);
+        let t = f.run(0.0, 1e-3, 0.02);
+        assert_eq!(
+            unsafe { x::set_real_input_derivatives::<Cyl>(f.c, &u, 1, &1, &slope) },
+            fmi2OK
+        );
+        (f, t)
+    };
+    let (f, _) = make();
+    let mut d = 0.0;
+    assert_eq!(
+        unsafe { x::get_real_output_derivatives::<Cyl>(f.c, &force, 1, &1, &mut d) },
+        fmi2OK,
+        "{:?}",
+        f.messages()
+    );
+    // Against a difference quotient of F over 1e-6 s of the same ramp, from the same point.
+    let (g, t) = make();
+    let before = g.get("F");
+    let eps = 1e-6;
+    assert_eq!(g.step(t, eps), fmi2OK);
+    let fd = (g.get("F") - before) / eps;
+    println!("dF/dt = {d:.6e} N/s, difference quotient {fd:.6e}");
+    assert!(
+        (d - fd).abs() <= 1e-3 * fd.abs(),
+        "dF/dt = {d} against the difference quotient {fd}"
+    );
+    // After the step the rate is the ramp's end slope: the same law, so the same dF/dt form.
+    let mut after = 0.0;
+    assert_eq!(
+        unsafe { x::get_real_output_derivatives::<Cyl>(g.c, &force, 1, &1, &mut after) },
+        fmi2OK
+    );
+    assert!(after.is_finite());
+    // Order 2 of an output, order 4 or 0 of an input, and an output as input are refused.
+    assert_eq!(
+        unsafe { x::get_real_output_derivatives::<Cyl>(f.c, &force, 1, &2, &mut d) },
+        fmi2Error
+    );
+    assert!(
+        f.last_message().contains("maxOutputDerivativeOrder"),
+        "{}",
+        f.last_message()
+    );
+    for bad in [0, 4] {
+        assert_eq!(
+            unsafe { x::set_real_input_derivatives::<Cyl>(f.c, &u, 1, &bad, &slope) },
+            fmi2Error
+        );
+        assert!(
+            f.last_message().contains("orders 1 to 3"),
+            "{}",
+            f.last_message()
+        );
+    }
+    assert_eq!(
+        unsafe { x::set_real_input_derivatives::<Cyl>(f.c, &force, 1, &1, &slope) },
+        fmi2Error
+    );
+    assert!(
+        f.last_message().contains("not a Real input"),
+        "{}",
+        f.last_message()
+    );
+}
