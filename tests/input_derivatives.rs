@@ -1,8 +1,10 @@
 //! fmi2SetRealInputDerivatives and fmi2GetRealOutputDerivatives of the adapter, on the
 //! HydraulicCylinder CS FMU: a valve ramp u = 2 t given as (u, du/dt) at each communication
 //! point of H = 1e-2 s agrees with the model integrated under the continuous ramp, where held
-//! inputs are visibly worse; a cubic given by orders 1 to 3 likewise; the output derivative is
-//! dF/dx dx/dt + dF/du du/dt; bad orders and non-inputs are refused.
+//! inputs are visibly worse; a cubic given by orders 1 to 3 likewise; output derivatives against
+//! difference quotients (states, an input's rate, explicit time: a driven HumanBody joint); a
+//! polynomial leaving the input's range is clamped with a warning; bad orders and non-inputs are
+//! refused.
 
 mod common;
 
@@ -190,5 +192,95 @@ fn output_derivatives_are_the_jacobian_times_the_state_and_input_rates() {
         f.last_message().contains("not a Real input"),
         "{}",
         f.last_message()
+    );
+}
+
+#[test]
+fn the_input_polynomial_is_the_taylor_cubic() {
+    // Against the law itself at several points of a step (1e-12 relative).
+    let (t0, (value, derivatives)) = (0.1, cubic(0.1));
+    let p = InputPolynomial {
+        vr: 0,
+        value,
+        derivatives,
+    };
+    for s in [0.0, 2.5e-3, 7e-3, 1e-2] {
+        let (expected, d) = cubic(t0 + s);
+        assert!(
+            (p.at(s) - expected).abs() <= 1e-12 * expected.abs(),
+            "u at {s}"
+        );
+        assert!(
+            (p.rate_at(s) - d[0]).abs() <= 1e-12 * d[0].abs().max(1.0),
+            "du/dt at {s}"
+        );
+    }
+}
+
+#[test]
+fn output_derivatives_include_the_input_rates_and_explicit_time() {
+    use human_body::HumanBody;
+    use pid_controller::PidController as Pid;
+    // PID (P part feeds u_s through): dy/dt against a difference quotient over 1e-7 s of the
+    // same ramp of u_s, from the same point.
+    let (us, y) = (vr::<Pid>("u_s"), vr::<Pid>("y"));
+    let slope = 3.0;
+    let make = || {
+        let f = Fmu::<Pid>::initialized(true, &[("k", 2.0), ("Ti", 0.5), ("yMax", 1e6)], &[]);
+        assert_eq!(f.set("u_s", 0.5), fmi2OK);
+        let t = f.run(0.0, 1e-3, 0.01);
+        assert_eq!(
+            unsafe { x::set_real_input_derivatives::<Pid>(f.c, &us, 1, &1, &slope) },
+            fmi2OK
+        );
+        (f, t)
+    };
+    let (f, _) = make();
+    let mut d = 0.0;
+    assert_eq!(
+        unsafe { x::get_real_output_derivatives::<Pid>(f.c, &y, 1, &1, &mut d) },
+        fmi2OK
+    );
+    let (g, t) = make();
+    let before = g.get("y");
+    assert_eq!(g.step(t, 1e-7), fmi2OK);
+    let fd = (g.get("y") - before) / 1e-7;
+    println!("PID dy/dt = {d:.6e}, difference quotient {fd:.6e}");
+    // The input's share alone is k * du_s/dt = 6: dropping it would miss by far more.
+    assert!((d - fd).abs() <= 1e-4 * fd.abs(), "dy/dt = {d} vs {fd}");
+    assert!(d > 5.0, "{d}");
+
+    // HumanBody with the hip driven by its law: the angle's derivative is the angular speed.
+    let b = Fmu::<HumanBody>::initialized(true, &[], &[]);
+    let t = b.run(0.0, 1e-3, 1.2);
+    let q = vr::<HumanBody>("hip.q");
+    let mut dq = 0.0;
+    assert_eq!(
+        unsafe { x::get_real_output_derivatives::<HumanBody>(b.c, &q, 1, &1, &mut dq) },
+        fmi2OK
+    );
+    let speed = b.get("hip.w");
+    println!("t = {t}: d(hip.q)/dt = {dq:.9}, hip.w = {speed:.9} rad/s");
+    assert!(speed.abs() > 0.1, "the hip moves at t = {t}: {speed}");
+    assert!((dq - speed).abs() <= 1e-7 * speed.abs(), "{dq} vs {speed}");
+}
+
+#[test]
+fn an_input_polynomial_leaving_the_range_is_clamped_with_a_warning() {
+    // u = 0.9 + 50 s reaches 1.4 at the end of a 1e-2 s step; the valve command's range is
+    // -1..1: the input ends at 1, with a rate of 0 and a warning naming it.
+    let f = Fmu::<Cyl>::initialized(true, &[("x", 0.025)], &[]);
+    let u = vr::<Cyl>("u");
+    assert_eq!(f.set("u", 0.9), fmi2OK);
+    assert_eq!(
+        unsafe { x::set_real_input_derivatives::<Cyl>(f.c, &u, 1, &1, &50.0) },
+        fmi2OK
+    );
+    assert_eq!(f.step(0.0, 1e-2), fmi2OK, "{:?}", f.messages());
+    assert_eq!(f.get("u"), 1.0);
+    let m = f.last_message();
+    assert!(
+        m.contains("input u") && m.contains("outside its range [-1, 1]"),
+        "{m}"
     );
 }

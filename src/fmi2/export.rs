@@ -698,6 +698,14 @@ fn decode_state<M: Model>(bytes: &[u8]) -> Result<Snapshot<M>, String> {
             rest.len()
         ));
     }
+    let inputs = crate::model::real_inputs::<M>().len();
+    if snapshot.input_derivatives.len() != inputs || snapshot.input_rates.len() != inputs {
+        return Err(format!(
+            "the serialized state is damaged: it has input derivatives for {} inputs, the model \
+             has {inputs}",
+            snapshot.input_derivatives.len()
+        ));
+    }
     Ok(snapshot)
 }
 

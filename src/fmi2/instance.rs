@@ -774,14 +774,51 @@ impl<M: Model> Instance<M> {
         ) {
             Ok(report) => {
                 // The inputs now hold their polynomials' end values; their rates are the end
-                // slopes, and the derivatives are used up (the next step holds the inputs unless
-                // new ones are set).
+                // slopes (zero where the range clamps), and the derivatives are used up (the next
+                // step holds the inputs unless new ones are set).
                 for (k, &vr) in inputs.iter().enumerate() {
-                    self.data.input_rates[k] = driven
-                        .iter()
-                        .find(|p| p.vr == vr)
-                        .map_or(0.0, |p| p.rate_at(h));
+                    self.data.input_rates[k] = match driven.iter().find(|p| p.vr == vr) {
+                        Some(p) if solver::clamp_to_range::<M>(vr, p.at(h)) == p.at(h) => {
+                            p.rate_at(h)
+                        }
+                        _ => 0.0,
+                    };
                     self.data.input_derivatives[k] = [0.0; 3];
+                }
+                for p in &driven {
+                    // The cubic's extremes lie at the ends or where its slope vanishes.
+                    let [d1, d2, d3] = p.derivatives;
+                    let (a, b, c) = (d3 / 2.0, d2, d1);
+                    let mut at = vec![0.0, h];
+                    if a != 0.0 {
+                        let disc = b * b - 4.0 * a * c;
+                        if disc >= 0.0 {
+                            at.push((-b + disc.sqrt()) / (2.0 * a));
+                            at.push((-b - disc.sqrt()) / (2.0 * a));
+                        }
+                    } else if b != 0.0 {
+                        at.push(-c / b);
+                    }
+                    let outside = at
+                        .iter()
+                        .filter(|s| (0.0..=h).contains(*s))
+                        .map(|&s| p.at(s))
+                        .find(|&u| solver::clamp_to_range::<M>(p.vr, u) != u);
+                    if let Some(u) = outside {
+                        let v = &M::VARIABLES[p.vr as usize];
+                        self.log(
+                            fmi2Status::fmi2Warning,
+                            "logStatusWarning",
+                            &format!(
+                                "fmi2DoStep [{t}, {end}]: the input {} given by \
+                                 fmi2SetRealInputDerivatives reaches {u}, outside its range \
+                                 [{}, {}]; it was clamped to the range",
+                                v.name,
+                                fmt_num(v.min.unwrap_or(f64::NEG_INFINITY)),
+                                fmt_num(v.max.unwrap_or(f64::INFINITY))
+                            ),
+                        );
+                    }
                 }
                 self.data.time = end;
                 self.data.last_successful_time = end;
@@ -946,16 +983,15 @@ impl<M: Model> Instance<M> {
         }
         for (k, order, value) in at {
             self.data.input_derivatives[k][order] = value;
-            if order == 0 {
-                self.data.input_rates[k] = value;
-            }
+            self.data.input_rates[k] = self.data.input_derivatives[k][0];
         }
         Ok(fmi2Status::fmi2OK)
     }
 
-    /// `fmi2GetRealOutputDerivatives` (order 1): `dy/dt = dy/dx dx/dt + dy/du du/dt` from the
-    /// model's Jacobian at the current time, states and inputs, with the inputs' current rates
-    /// (after a step: the slopes of their polynomials at its end; zero for held inputs).
+    /// `fmi2GetRealOutputDerivatives` (order 1): `dy/dt = dy/dx dx/dt + dy/du du/dt + dy/dt|x,u`
+    /// from the model's Jacobian at the current time, states and inputs, with the inputs'
+    /// current rates (after a step: the slopes of their polynomials at its end; zero for held
+    /// inputs), and the explicit time dependence by a central difference.
     pub fn get_real_output_derivatives(
         &self,
         vrs: &[u32],
@@ -984,7 +1020,19 @@ impl<M: Model> Instance<M> {
         model.calculate(self.data.time);
         let mut dx = vec![0.0; n];
         model.derivatives(self.data.time, &mut dx);
-        for (out, &row) in values.iter_mut().zip(&rows) {
+        // Outputs that depend on time itself (a driven joint's angle) change at fixed states
+        // and inputs too: their partial derivative in t by a central difference.
+        let t = self.data.time;
+        let dt = 1e-5 * t.abs().max(1.0);
+        let at_time = |time: f64| -> Vec<f64> {
+            let mut m = self.data.model.clone();
+            m.calculate(time);
+            vrs.iter()
+                .map(|&vr| m.get_real(vr).unwrap_or(f64::NAN))
+                .collect()
+        };
+        let (ahead, behind) = (at_time(t + dt), at_time(t - dt));
+        for (i, (out, &row)) in values.iter_mut().zip(&rows).enumerate() {
             let from_states: f64 = (0..n).map(|j| jac.get(row, j) * dx[j]).sum();
             let from_inputs: f64 = self
                 .data
@@ -993,7 +1041,8 @@ impl<M: Model> Instance<M> {
                 .enumerate()
                 .map(|(k, rate)| jac.get(row, n + k) * rate)
                 .sum();
-            *out = from_states + from_inputs;
+            let from_time = (ahead[i] - behind[i]) / (2.0 * dt);
+            *out = from_states + from_inputs + from_time;
         }
         Ok(fmi2Status::fmi2OK)
     }

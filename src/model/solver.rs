@@ -78,6 +78,14 @@ pub fn integrate_with<M: Model>(
     integrate_driven(method, model, t0, t1, rtol, first_step, &[])
 }
 
+/// `value` limited to the declared range of variable `vr` of `M`.
+pub fn clamp_to_range<M: Model>(vr: u32, value: f64) -> f64 {
+    let v = &M::VARIABLES[vr as usize];
+    value
+        .max(v.min.unwrap_or(f64::NEG_INFINITY))
+        .min(v.max.unwrap_or(f64::INFINITY))
+}
+
 /// A Real input given over a step as a cubic in the time `s` since the step's start:
 /// `value + d1 s + d2 s^2/2 + d3 s^3/6` (the derivatives of orders 1 to 3 at the start, as
 /// `fmi2SetRealInputDerivatives` gives them).
@@ -106,7 +114,8 @@ impl InputPolynomial {
 }
 
 /// [`integrate_with`] with the `inputs` following their polynomials over the interval (set on
-/// the model at every evaluation); on success they hold their values at `t1`.
+/// the model at every evaluation, clamped to each input's declared `min`/`max`, as the FMU
+/// clamps a value set from outside); on success they hold their values at `t1`.
 pub fn integrate_driven<M: Model>(
     method: Method,
     model: &mut M,
@@ -116,15 +125,18 @@ pub fn integrate_driven<M: Model>(
     first_step: f64,
     inputs: &[InputPolynomial],
 ) -> Result<StepReport, String> {
-    let n = M::N_STATES;
-    if n == 0 || t1 <= t0 {
-        return Ok(StepReport::default());
-    }
     let drive = |m: &mut M, t: f64| {
         for p in inputs {
-            m.set_real(p.vr, p.at(t - t0));
+            m.set_real(p.vr, clamp_to_range::<M>(p.vr, p.at(t - t0)));
         }
     };
+    let n = M::N_STATES;
+    if n == 0 || t1 <= t0 {
+        if t1 > t0 {
+            drive(model, t1);
+        }
+        return Ok(StepReport::default());
+    }
     drive(model, t0);
     let mut x0 = vec![0.0; n];
     model.get_states(&mut x0);
