@@ -447,14 +447,24 @@ impl System {
 
     /// The first time derivative of each feed's source output now.
     fn output_slopes(&mut self, feeds: &[HermiteFeed]) -> Result<Vec<f64>, SystemError> {
-        let mut slopes = Vec::with_capacity(feeds.len());
-        for f in feeds {
-            let mut d = [0.0];
-            self.components[f.source]
+        // One call per source component (each call evaluates that FMU's Jacobian once).
+        let mut slopes = vec![0.0; feeds.len()];
+        let mut sources: Vec<usize> = feeds.iter().map(|f| f.source).collect();
+        sources.sort_unstable();
+        sources.dedup();
+        for source in sources {
+            let at: Vec<usize> = (0..feeds.len())
+                .filter(|&k| feeds[k].source == source)
+                .collect();
+            let vrs: Vec<u32> = at.iter().map(|&k| feeds[k].output_vr).collect();
+            let mut d = vec![0.0; vrs.len()];
+            self.components[source]
                 .slave
                 .instance()
-                .get_real_output_derivatives(&[f.output_vr], &[1], &mut d)?;
-            slopes.push(d[0]);
+                .get_real_output_derivatives(&vrs, &vec![1; vrs.len()], &mut d)?;
+            for (&k, v) in at.iter().zip(d) {
+                slopes[k] = v;
+            }
         }
         Ok(slopes)
     }
