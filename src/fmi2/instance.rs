@@ -136,6 +136,12 @@ pub struct SolverTotals {
     pub internal_steps: u64,
     /// Rejected internal steps.
     pub rejected_steps: u64,
+    /// Evaluations of the model's derivatives by the integrator.
+    pub f_evals: u64,
+    /// Evaluations of the model's Jacobian by the integrator.
+    pub jacobian_evals: u64,
+    /// LU factorizations of the integrator's iteration matrix.
+    pub lu_factorizations: u64,
 }
 
 /// Magic number at the start of every exosim FMU instance ("exosimIN").
@@ -220,6 +226,12 @@ pub struct Instance<M: Model> {
     /// Per variable: whether a clamped input value was reported and the input has not been back
     /// in range since (one warning per excursion).
     clamped: Vec<bool>,
+    /// Value references of the model's Real inputs.
+    real_inputs: Vec<u32>,
+    /// The driven inputs of the current step (kept so that its capacity is reused).
+    driven: Vec<solver::InputPolynomial>,
+    /// The integrator's scratch (not part of the saved state).
+    workspace: solver::Workspace,
 }
 
 // SAFETY: the logger callback and the environment pointer belong to the host, which the FMI
@@ -254,6 +266,9 @@ impl<M: Model> Instance<M> {
             outputs_valid: false,
             totals: SolverTotals::default(),
             states: Vec::new(),
+            real_inputs: real_inputs::<M>(),
+            driven: Vec::new(),
+            workspace: solver::Workspace::new::<M>(),
         }
     }
 
@@ -361,8 +376,15 @@ impl<M: Model> Instance<M> {
                 "logSolver",
                 &format!(
                     "fmi2Terminate at t = {}: {} communication steps, {} internal steps \
-                     ({per_step:.2} per communication step), {} rejected",
-                    self.data.time, t.communication_steps, t.internal_steps, t.rejected_steps
+                     ({per_step:.2} per communication step), {} rejected; {} derivative \
+                     evaluations, {} Jacobians, {} LU factorizations",
+                    self.data.time,
+                    t.communication_steps,
+                    t.internal_steps,
+                    t.rejected_steps,
+                    t.f_evals,
+                    t.jacobian_evals,
+                    t.lu_factorizations
                 ),
             );
         }
@@ -752,26 +774,48 @@ impl<M: Model> Instance<M> {
             }
         }
         let rtol = self.effective_tolerance();
-        let inputs = real_inputs::<M>();
-        let driven: Vec<solver::InputPolynomial> = inputs
-            .iter()
-            .zip(&self.data.input_derivatives)
-            .filter(|(_, d)| d.iter().any(|&x| x != 0.0))
-            .map(|(&vr, &derivatives)| solver::InputPolynomial {
-                vr,
-                value: self.data.model.get_real(vr).unwrap_or(0.0),
-                derivatives,
-            })
-            .collect();
-        match solver::integrate_driven(
+        let inputs = std::mem::take(&mut self.real_inputs);
+        let mut driven = std::mem::take(&mut self.driven);
+        driven.clear();
+        driven.extend(
+            inputs
+                .iter()
+                .zip(&self.data.input_derivatives)
+                .filter(|(_, d)| d.iter().any(|&x| x != 0.0))
+                .map(|(&vr, &derivatives)| solver::InputPolynomial {
+                    vr,
+                    value: self.data.model.get_real(vr).unwrap_or(0.0),
+                    derivatives,
+                }),
+        );
+        let result = solver::integrate_in(
             M::INTEGRATOR,
             &mut self.data.model,
             t,
             end,
-            super::instance_tolerance(rtol),
+            super::instance_tolerance(M::INTEGRATOR, rtol),
             self.data.next_first_step,
             &driven,
-        ) {
+            &mut self.workspace,
+        );
+        let outcome = self.finish_step(t, end, h, result, &driven, &inputs);
+        self.real_inputs = inputs;
+        self.driven = driven;
+        outcome
+    }
+
+    /// The bookkeeping of `fmi2DoStep` after the integration of `[t, end]` (`inputs`: the
+    /// model's Real inputs, `driven`: those that followed polynomials).
+    fn finish_step(
+        &mut self,
+        t: f64,
+        end: f64,
+        h: f64,
+        result: Result<solver::StepReport, String>,
+        driven: &[solver::InputPolynomial],
+        inputs: &[u32],
+    ) -> Outcome {
+        match result {
             Ok(report) => {
                 // The inputs now hold their polynomials' end values; their rates are the end
                 // slopes (zero where the range clamps), and the derivatives are used up (the next
@@ -785,19 +829,19 @@ impl<M: Model> Instance<M> {
                     };
                     self.data.input_derivatives[k] = [0.0; 3];
                 }
-                for p in &driven {
+                for p in driven {
                     // The cubic's extremes lie at the ends or where its slope vanishes.
                     let [d1, d2, d3] = p.derivatives;
                     let (a, b, c) = (d3 / 2.0, d2, d1);
-                    let mut at = vec![0.0, h];
+                    let mut at = [0.0, h, 0.0, 0.0];
                     if a != 0.0 {
                         let disc = b * b - 4.0 * a * c;
                         if disc >= 0.0 {
-                            at.push((-b + disc.sqrt()) / (2.0 * a));
-                            at.push((-b - disc.sqrt()) / (2.0 * a));
+                            at[2] = (-b + disc.sqrt()) / (2.0 * a);
+                            at[3] = (-b - disc.sqrt()) / (2.0 * a);
                         }
                     } else if b != 0.0 {
-                        at.push(-c / b);
+                        at[2] = -c / b;
                     }
                     let outside = at
                         .iter()
@@ -828,14 +872,23 @@ impl<M: Model> Instance<M> {
                 self.totals.communication_steps += 1;
                 self.totals.internal_steps += report.steps as u64;
                 self.totals.rejected_steps += report.rejected as u64;
+                self.totals.f_evals += report.f_evals as u64;
+                self.totals.jacobian_evals += report.jacobian_evals as u64;
+                self.totals.lu_factorizations += report.lu_factorizations as u64;
                 self.invalidate();
                 if self.category_enabled("logSolver") {
                     self.log(
                         fmi2Status::fmi2OK,
                         "logSolver",
                         &format!(
-                            "fmi2DoStep [{t}, {end}]: {} internal steps, {} rejected, last step {:e} s",
-                            report.steps, report.rejected, report.last_step
+                            "fmi2DoStep [{t}, {end}]: {} internal steps, {} rejected, last step \
+                             {:e} s; {} derivative evaluations, {} Jacobians, {} LU factorizations",
+                            report.steps,
+                            report.rejected,
+                            report.last_step,
+                            report.f_evals,
+                            report.jacobian_evals,
+                            report.lu_factorizations
                         ),
                     );
                 }

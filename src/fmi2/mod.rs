@@ -6,6 +6,7 @@ pub mod abi;
 pub mod export;
 mod instance;
 
+use crate::model::solver::Method;
 use crate::model::{Causality, Initial, Model, Variability, Variable, VariableType};
 
 /// Log categories every exosim FMU declares, in `<LogCategories>` order.
@@ -31,15 +32,12 @@ pub const TOLERANCE_NAME: &str = "solver.relativeTolerance";
 /// Default relative tolerance of the internal integrator.
 pub const DEFAULT_TOLERANCE: f64 = 1e-6;
 
-/// The integrator's local error control runs this much tighter than the requested relative
-/// tolerance, so that the global error (accumulated over steps, and amplified into outputs such
-/// as a filtered derivative) stays within it. Measured on the PID derivative-kick case (x_d of
-/// 1 - exp(-100 t) over 0.05 s): diffsol ESDIRK34 ends 10-25 times its local tolerance off.
-pub const INTERNAL_TOLERANCE_FACTOR: f64 = 1e-3;
-
-/// Local relative tolerance of the integrator for a requested FMU tolerance.
-pub fn instance_tolerance(requested: f64) -> f64 {
-    requested * INTERNAL_TOLERANCE_FACTOR
+/// Local relative tolerance of the integrator `method` for a requested FMU tolerance: the
+/// requested one bounds the global error of the states at the communication points, and each
+/// method's local error control needs its own margin for that ([`Method::tolerance_factor`],
+/// measured by `tests/global_error.rs`).
+pub fn instance_tolerance(method: Method, requested: f64) -> f64 {
+    requested * method.tolerance_factor()
 }
 
 /// Every variable of the FMU of model `M`: the model's own, then (for models with continuous

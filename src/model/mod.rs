@@ -6,6 +6,7 @@
 //! [`crate::fmi2`], the packer in [`crate::pack`] and the documentation tables all read the same
 //! declaration.
 
+pub mod rosenbrock;
 pub mod solver;
 pub mod units;
 
@@ -274,7 +275,7 @@ pub trait Model:
 
     /// The stiff method that integrates this model inside co-simulation steps (chosen per model
     /// by measurement: `cargo bench --bench cs_step`).
-    const INTEGRATOR: solver::Method = solver::Method::Esdirk34;
+    const INTEGRATOR: solver::Method = solver::Method::Rodas4;
 
     /// Checks parameters that depend on each other (single-variable ranges are checked from the
     /// declaration already). The error text names the parameter, its value and what is allowed.
@@ -305,9 +306,19 @@ pub trait Model:
     fn calculate(&mut self, time: f64);
 
     /// Analytic Jacobian (see [`Jacobian`] for the layout); returns `false` when the model has
-    /// none, in which case finite differences are used.
+    /// none, in which case finite differences are used (and co-simulation steps run on diffsol).
+    /// The answer must not change over the model's life. With a Jacobian the default
+    /// [`solver::Method::Rodas4`] assumes the derivatives depend on time only through the
+    /// inputs; a model whose derivatives depend on time explicitly picks a diffsol method.
     fn jacobian(&self, _time: f64, _jac: &mut Jacobian) -> bool {
         false
+    }
+
+    /// The rows of [`Model::jacobian`] that belong to the state derivatives, which is all the
+    /// integrator reads (once per internal step); the output rows of `jac` may be left as they
+    /// were. A model whose output rows cost much overrides this; by default the whole Jacobian.
+    fn state_jacobian(&self, time: f64, jac: &mut Jacobian) -> bool {
+        self.jacobian(time, jac)
     }
 }
 

@@ -1,22 +1,25 @@
 //! Error-controlled stiff integration of a model over one communication step.
 //!
-//! diffsol's L-stable stiff schemes on nalgebra dense matrices with LU, started afresh at every
-//! communication point; each model names its scheme in [`Model::INTEGRATOR`]. Why:
-//! - the hydraulic models have eigenvalues near -1e4 1/s, so the method must be L-stable; an
-//!   explicit method would need steps below 0.1 ms whatever the accuracy asks;
-//! - the inputs of a co-simulation step jump at every communication point, so history from before
-//!   it is stale; restarting loses nothing, was faster than a kept solver in numerics.md, and makes
-//!   the FMU state exactly the model state plus the suggested first step size, so
-//!   `fmi2GetFMUstate`/`fmi2SetFMUstate` restore the continuation bit for bit;
-//! - which scheme is fastest depends on the model (measured here, 1 ms steps, local rtol 1e-9):
-//!   ESDIRK34 (the default) takes 1.1 internal steps per step on the PID, where restarted BDF takes
-//!   15-23; on the hydraulic cylinder restarted BDF is both cheaper (about 23 against 36 us per
-//!   step) and 20 times closer to a tight reference than ESDIRK34, so that model uses BDF.
+//! Two paths, chosen by [`Model::INTEGRATOR`]:
+//! - [`Method::Rodas4`] (the default): the fast path of [`super::rosenbrock`], RODAS4 on
+//!   fixed-size stack vectors with the model's analytic Jacobian, for models of up to
+//!   [`super::rosenbrock::MAX_STATES`] states. Its last proposed step size is carried to the next
+//!   communication step (it is part of the FMU state, so save/restore stays bit for bit).
+//! - diffsol's L-stable schemes on nalgebra dense matrices with LU, started afresh at every
+//!   communication point, for larger models and models without a Jacobian (a RODAS4 model
+//!   without one falls back to [`Method::Esdirk34`]); their Jacobian-vector products come from
+//!   the analytic Jacobian when there is one, else from a directional finite difference.
 //!
-//! The Jacobian-vector product the Newton iteration needs comes from the model's analytic
-//! Jacobian when it has one, else from a directional finite difference.
+//! Why L-stable one-step schemes restarted at every communication point: the hydraulic models
+//! have eigenvalues near -1e4 1/s, so an explicit method would need steps below 0.1 ms whatever
+//! the accuracy asks; the inputs jump at every communication point, so history from before it is
+//! stale; and the FMU state stays exactly the model state plus the suggested first step.
+//!
+//! Tolerances: the user's tolerance bounds the *global* error of the states at the
+//! communication points; [`Method::tolerance_factor`] is the local tolerance each method needs
+//! for that, measured by `tests/global_error.rs` against tight references.
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 
 use diffsol::{
     NalgebraLU, NalgebraMat, NalgebraVec, OdeBuilder, OdeEquations, OdeSolverConfig,
@@ -32,16 +35,27 @@ pub struct StepReport {
     pub steps: usize,
     /// Rejected internal steps (error test or Newton failures).
     pub rejected: usize,
-    /// Size of the last accepted internal step [s]: a good first step for the next call.
+    /// A good first internal step for the next call [s]: the size of the last accepted internal
+    /// step (RODAS4: the step its controller proposed before the final step, which the
+    /// interval's end clips).
     pub last_step: f64,
+    /// Evaluations of the model's derivatives.
+    pub f_evals: usize,
+    /// Evaluations of the model's Jacobian.
+    pub jacobian_evals: usize,
+    /// LU factorizations of the iteration matrix.
+    pub lu_factorizations: usize,
 }
 
 /// Largest number of internal steps one communication step may take.
 pub const MAX_INTERNAL_STEPS: usize = 200_000;
 
-/// diffsol's stiff one-step and multistep schemes.
+/// The stiff schemes: the fixed-size fast path and diffsol's one-step and multistep schemes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Method {
+    /// RODAS4 (Hairer and Wanner): 6 stages, order 4 with an embedded order-3 estimate,
+    /// L-stable, stiffly accurate; needs the model's analytic Jacobian (numeris, on the stack).
+    Rodas4,
     /// ESDIRK34: 4 stages, order 3 with an embedded order-4 estimate, L-stable.
     Esdirk34,
     /// TR-BDF2: order 2, L-stable.
@@ -49,6 +63,37 @@ pub enum Method {
     /// Variable-order BDF (NDF) 1-5.
     Bdf,
 }
+
+impl Method {
+    /// What the method is, for documentation.
+    pub fn description(self) -> &'static str {
+        match self {
+            Method::Rodas4 => "RODAS4, a Rosenbrock method of order 4, from the numeris crate",
+            Method::Esdirk34 => "ESDIRK34 of the diffsol crate",
+            Method::TrBdf2 => "TR-BDF2 of the diffsol crate",
+            Method::Bdf => "variable-order BDF of the diffsol crate",
+        }
+    }
+
+    /// Local relative tolerance per unit of the requested global tolerance: with
+    /// `rtol = tolerance * tolerance_factor()` every state at every communication point stays
+    /// within `tolerance` times its range of a tight reference (`tests/global_error.rs`, PID
+    /// analytic cases and the cylinder's valve-driven motion at H = 1e-4, 1e-3, 1e-2 s).
+    /// RODAS4's global error there stays within 3.7 x its local tolerance (measured worst: the
+    /// cylinder with input slopes at H = 1e-2 s and 1e-6), hence 0.2; diffsol's schemes end up to 25 times their
+    /// local tolerance off on the PID's derivative kick and hundreds of times on the pneumatic
+    /// motor, hence their blanket 1e-3 (which the pneumatic motor still exceeds at 1e-9, see
+    /// `tests/global_error.rs`).
+    pub fn tolerance_factor(self) -> f64 {
+        match self {
+            Method::Rodas4 => RODAS4_TOLERANCE_FACTOR,
+            Method::Esdirk34 | Method::TrBdf2 | Method::Bdf => 1e-3,
+        }
+    }
+}
+
+/// See [`Method::tolerance_factor`].
+const RODAS4_TOLERANCE_FACTOR: f64 = 0.2;
 
 /// Integrates the model's continuous states from `t0` to `t1` with the model's method
 /// ([`Model::INTEGRATOR`]), inputs held at their current values, to relative tolerance `rtol`
@@ -125,18 +170,65 @@ pub fn integrate_driven<M: Model>(
     first_step: f64,
     inputs: &[InputPolynomial],
 ) -> Result<StepReport, String> {
+    let mut ws = Workspace::new::<M>();
+    integrate_in(method, model, t0, t1, rtol, first_step, inputs, &mut ws)
+}
+
+/// [`integrate_driven`] with the caller's scratch (kept between calls, so that the fast path
+/// allocates nothing). A [`Method::Rodas4`] model that the fast path cannot take (too many
+/// states, no analytic Jacobian) runs [`Method::Esdirk34`] at `rtol` scaled by the ratio of
+/// their [`Method::tolerance_factor`]s.
+#[allow(clippy::too_many_arguments)]
+pub fn integrate_in<M: Model>(
+    method: Method,
+    model: &mut M,
+    t0: f64,
+    t1: f64,
+    rtol: f64,
+    first_step: f64,
+    inputs: &[InputPolynomial],
+    ws: &mut Workspace,
+) -> Result<StepReport, String> {
+    let n = M::N_STATES;
+    if n == 0 || t1 <= t0 {
+        if t1 > t0 {
+            for p in inputs {
+                model.set_real(p.vr, clamp_to_range::<M>(p.vr, p.at(t1 - t0)));
+            }
+        }
+        return Ok(StepReport::default());
+    }
+    if method == Method::Rodas4 {
+        if let Some(result) =
+            super::rosenbrock::integrate(model, t0, t1, rtol, first_step, inputs, ws)
+        {
+            return result;
+        }
+        let fallback = Method::Esdirk34;
+        let rtol = rtol * fallback.tolerance_factor() / method.tolerance_factor();
+        return integrate_diffsol(fallback, model, t0, t1, rtol, first_step, inputs);
+    }
+    integrate_diffsol(method, model, t0, t1, rtol, first_step, inputs)
+}
+
+/// The scratch of [`integrate_in`].
+pub use super::rosenbrock::Workspace;
+
+fn integrate_diffsol<M: Model>(
+    method: Method,
+    model: &mut M,
+    t0: f64,
+    t1: f64,
+    rtol: f64,
+    first_step: f64,
+    inputs: &[InputPolynomial],
+) -> Result<StepReport, String> {
     let drive = |m: &mut M, t: f64| {
         for p in inputs {
             m.set_real(p.vr, clamp_to_range::<M>(p.vr, p.at(t - t0)));
         }
     };
     let n = M::N_STATES;
-    if n == 0 || t1 <= t0 {
-        if t1 > t0 {
-            drive(model, t1);
-        }
-        return Ok(StepReport::default());
-    }
     drive(model, t0);
     let mut x0 = vec![0.0; n];
     model.get_states(&mut x0);
@@ -147,11 +239,12 @@ pub fn integrate_driven<M: Model>(
 
     let (rows, cols) = jacobian_shape::<M>();
     let mut probe = Jacobian::zeros(rows, cols);
-    let analytic = model.jacobian(t0, &mut probe);
+    let analytic = model.state_jacobian(t0, &mut probe);
     // Scratch shared by the closures: a model copy to evaluate at trial states and the Jacobian
     // with the (t, x) it was evaluated at (diffsol asks for J*v once per column, so one
     // evaluation serves them all; the probe above already holds it at (t0, x0)).
     let work = RefCell::new((model.clone(), probe, (t0, x0.clone())));
+    let jacobian_evals = Cell::new(usize::from(analytic));
     let rhs = |t: f64, x: &[f64], y: &mut [f64]| {
         let mut w = work.borrow_mut();
         drive(&mut w.0, t);
@@ -164,9 +257,10 @@ pub fn integrate_driven<M: Model>(
         if at.0 != t || at.1 != x {
             drive(m, t);
             m.set_states(x);
-            m.jacobian(t, jac);
+            m.state_jacobian(t, jac);
             at.0 = t;
             at.1.copy_from_slice(x);
+            jacobian_evals.set(jacobian_evals.get() + 1);
         }
         for (i, yi) in y.iter_mut().enumerate() {
             *yi = (0..n).map(|j| jac.get(i, j) * v[j]).sum();
@@ -182,9 +276,12 @@ pub fn integrate_driven<M: Model>(
         rhs: &rhs,
         jac_v: if analytic { Some(&jac_v) } else { None },
     };
-    let (_, y, report) = solve(method, &problem, &mut |_, _, _| Ok(None))?;
+    let (_, y, mut report) = solve(method, &problem, &mut |_, _, _| Ok(None))?;
     model.set_states(&y);
     drive(model, t1);
+    if analytic {
+        report.jacobian_evals = jacobian_evals.get();
+    }
     Ok(report)
 }
 
@@ -240,7 +337,11 @@ pub fn solve(
         (h * 1e-2).max(1e-12)
     };
     let f0 = RefCell::new(vec![0.0; n]);
-    let rhs = |x: &[f64], _p: &[f64], t: f64, y: &mut [f64]| (problem.rhs)(t, x, y);
+    let f_evals = Cell::new(0usize);
+    let rhs = |x: &[f64], _p: &[f64], t: f64, y: &mut [f64]| {
+        f_evals.set(f_evals.get() + 1);
+        (problem.rhs)(t, x, y)
+    };
     let jac_v = |x: &[f64], _p: &[f64], t: f64, v: &[f64], y: &mut [f64]| {
         if let Some(jv) = problem.jac_v {
             return jv(t, x, v, y);
@@ -256,6 +357,7 @@ pub fn solve(
         (problem.rhs)(t, x, &mut f0);
         let xp: Vec<f64> = x.iter().zip(v).map(|(a, b)| a + eps * b).collect();
         (problem.rhs)(t, &xp, y);
+        f_evals.set(f_evals.get() + 2);
         for (yi, fi) in y.iter_mut().zip(f0.iter()) {
             *yi = (*yi - fi) / eps;
         }
@@ -272,8 +374,9 @@ pub fn solve(
         .map_err(|e| format!("cannot set up the integrator: {e}"))?;
     let start =
         |e: diffsol::error::DiffsolError| format!("cannot start the integrator at t = {t0}: {e}");
-    match method {
-        Method::Esdirk34 => run(
+    let result = match method {
+        // `solve` has no Jacobian matrix to give RODAS4: closures of run-time size take ESDIRK34.
+        Method::Esdirk34 | Method::Rodas4 => run(
             ode.esdirk34::<NalgebraLU<f64>>().map_err(start)?,
             t0,
             t1,
@@ -294,7 +397,11 @@ pub fn solve(
             h0,
             monitor,
         ),
-    }
+    };
+    result.map(|(t, y, mut report)| {
+        report.f_evals = f_evals.get();
+        (t, y, report)
+    })
 }
 
 fn run<'a, Eqn, S>(
@@ -357,6 +464,9 @@ where
         steps: stats.number_of_steps,
         rejected: stats.number_of_error_test_failures + stats.number_of_nonlinear_solver_fails,
         last_step,
+        f_evals: 0,
+        jacobian_evals: 0,
+        lu_factorizations: stats.number_of_linear_solver_setups,
     };
     Ok((t_end, y, report))
 }

@@ -553,10 +553,11 @@ pub fn documentation<M: Model>() -> String {
     writeln!(
         s,
         "<p>FMI 2.0, Model Exchange and Co-Simulation in one binary. In Co-Simulation the inputs are held \
-         constant over each communication step and the states are integrated by an L-stable, \
-         error-controlled method (diffsol {:?}) to the relative tolerance <code>{}</code> (default {}). \
-         Exported by exosim {}.</p>",
-        M::INTEGRATOR,
+         constant over each communication step (or follow the derivatives given by \
+         <code>fmi2SetRealInputDerivatives</code>) and the states are integrated by an L-stable, \
+         error-controlled method ({}) whose global error at the communication points the relative \
+         tolerance <code>{}</code> (default {}) bounds. Exported by exosim {}.</p>",
+        M::INTEGRATOR.description(),
         fmi2::TOLERANCE_NAME,
         fmi2::DEFAULT_TOLERANCE,
         env!("CARGO_PKG_VERSION")

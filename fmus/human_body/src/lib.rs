@@ -32,6 +32,7 @@
 
 pub mod tables;
 
+use exosim::model::solver::Method;
 use exosim::model::{Model, ModelInfo};
 use exosim::ModelInterface;
 use nalgebra::{Matrix3, Vector3};
@@ -2112,6 +2113,10 @@ impl Model for HumanBody {
         ],
         default_experiment: (0.0, 7.0, 1e-3),
     };
+
+    /// diffsol's ESDIRK34: the body has no analytic Jacobian (its derivatives also depend on
+    /// time explicitly where a joint is driven), so the RODAS4 fast path does not apply.
+    const INTEGRATOR: Method = Method::Esdirk34;
 
     fn validate(&self) -> Result<(), String> {
         for (name, v) in [("bodyMass", self.body_mass), ("height", self.height)] {

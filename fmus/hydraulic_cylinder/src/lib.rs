@@ -18,8 +18,7 @@
 
 #![warn(missing_docs)]
 
-use exosim::model::solver::Method;
-use exosim::model::{real_outputs, Jacobian, Model, ModelInfo};
+use exosim::model::{Causality, Jacobian, Model, ModelInfo, ModelInterface as _, VariableType};
 use exosim::ModelInterface;
 use serde::{Deserialize, Serialize};
 
@@ -34,6 +33,7 @@ pub const CAVITATION_BAND: f64 = 5e3;
 /// Effective bulk modulus [Pa] of oil with entrained air at absolute pressure `p_abs` [Pa], and
 /// its derivative d(beta)/dp [1]: the isothermal-liquid "constant entrained air" mixture
 /// (physics.md 1.4 c). `alpha0` is the air volume fraction at `p0`, `n` the polytropic index.
+#[inline]
 pub fn bulk_modulus(p_abs: f64, beta_l: f64, alpha0: f64, n: f64, p0: f64) -> (f64, f64) {
     if alpha0 <= 0.0 {
         return (beta_l, 0.0);
@@ -56,6 +56,7 @@ pub fn bulk_modulus(p_abs: f64, beta_l: f64, alpha0: f64, n: f64, p0: f64) -> (f
 
 /// The regularised square root `dp / (dp^2 + p_cr^2)^(1/4)` [sqrt(Pa)] and its slope: equal to
 /// `sign(dp) sqrt(|dp|)` for `|dp| >> p_cr`, linear near 0 with slope `1/sqrt(p_cr)`.
+#[inline]
 pub fn regularized_root(dp: f64, p_cr: f64) -> (f64, f64) {
     let s = dp * dp + p_cr * p_cr;
     let quarter = s.sqrt().sqrt();
@@ -111,6 +112,7 @@ pub fn end_stop(x: f64, v: f64, stroke: f64, k: f64, d: f64) -> (f64, f64, f64) 
 }
 
 /// Smooth factor in [0, 1] that stops a falling pressure at the vapour pressure, and its slope.
+#[inline]
 fn cavitation_factor(p: f64, p_floor: f64) -> (f64, f64) {
     let s = (p - p_floor) / CAVITATION_BAND;
     if s <= 0.0 {
@@ -689,6 +691,7 @@ impl HydraulicCylinder {
     }
 
     /// Effective bulk modulus at gauge pressure `p` and d(beta)/dp.
+    #[inline]
     pub fn beta(&self, p: f64) -> (f64, f64) {
         let p_abs = p + self.p_atm;
         if p_abs <= self.p_vapour {
@@ -714,6 +717,7 @@ impl HydraulicCylinder {
     /// follow the rod clamped to the stroke, so dV/dx is zero beyond either end; at an end exactly
     /// it is the one-sided derivative in the direction of motion (the free stroke when leaving
     /// the stop or at rest, zero when pressing further into it).
+    #[inline]
     pub fn volumes(&self, x: f64, v: f64) -> (f64, f64, f64, f64) {
         let inside = (x > 0.0 && x < self.stroke)
             || (x == 0.0 && v >= 0.0)
@@ -728,7 +732,11 @@ impl HydraulicCylinder {
         )
     }
 
-    fn eval(&self) -> Eval {
+    /// One evaluation at the current states and inputs; with `OUTPUTS = false` the rod force
+    /// and k_h are left at 0 (the state derivatives do not need them). Inlined, so that a caller
+    /// that reads only some results does not pay for the others.
+    #[inline(always)]
+    fn eval<const OUTPUTS: bool>(&self) -> Eval {
         let (aa, ab) = (self.area_a(), self.area_b());
         let k = self.valve_gain();
         let p_cr = self.p_cr();
@@ -835,20 +843,23 @@ impl HydraulicCylinder {
             }
         }
 
-        let (ff, dff) = friction(self.v, self.f_brk, self.f_c, self.v_brk, self.f_visc);
-        let (fs, dfs_x, dfs_v) = end_stop(self.x, self.v, self.stroke, self.k_stop, self.d_stop);
-        let force = p_a * aa - p_b * ab - ff + fs;
-        let mut d_force = [0.0; 8];
-        d_force[PA] = aa;
-        d_force[PB] = -ab;
-        d_force[X] = dfs_x;
-        d_force[V] = -dff + dfs_v;
+        let (mut force, mut d_force, mut k_h, mut d_k_h) = (0.0, [0.0; 8], 0.0, [0.0; 8]);
+        if OUTPUTS {
+            let (ff, dff) = friction(self.v, self.f_brk, self.f_c, self.v_brk, self.f_visc);
+            let (fs, dfs_x, dfs_v) =
+                end_stop(self.x, self.v, self.stroke, self.k_stop, self.d_stop);
+            force = p_a * aa - p_b * ab - ff + fs;
+            d_force[PA] = aa;
+            d_force[PB] = -ab;
+            d_force[X] = dfs_x;
+            d_force[V] = -dff + dfs_v;
 
-        let k_h = beta_a * aa * aa / v_a + beta_b * ab * ab / v_b;
-        let mut d_k_h = [0.0; 8];
-        d_k_h[PA] = dbeta_a * aa * aa / v_a;
-        d_k_h[PB] = dbeta_b * ab * ab / v_b;
-        d_k_h[X] = -beta_a * aa * aa / (v_a * v_a) * dv_a - beta_b * ab * ab / (v_b * v_b) * dv_b;
+            k_h = beta_a * aa * aa / v_a + beta_b * ab * ab / v_b;
+            d_k_h[PA] = dbeta_a * aa * aa / v_a;
+            d_k_h[PB] = dbeta_b * ab * ab / v_b;
+            d_k_h[X] =
+                -beta_a * aa * aa / (v_a * v_a) * dv_a - beta_b * ab * ab / (v_b * v_b) * dv_b;
+        }
 
         Eval {
             der: [dp_a, dp_b, der_xv, der_vv],
@@ -890,10 +901,6 @@ impl Model for HydraulicCylinder {
         default_experiment: (0.0, 1.0, 1e-3),
     };
 
-    /// Restarted BDF: on this model cheaper per communication step and closer to a tight
-    /// reference than ESDIRK34 at the same tolerance (`cargo bench --bench cs_step`).
-    const INTEGRATOR: Method = Method::Bdf;
-
     fn validate(&self) -> Result<(), String> {
         if self.d_rod >= self.d_bore {
             return Err(format!(
@@ -933,11 +940,11 @@ impl Model for HydraulicCylinder {
     }
 
     fn derivatives(&self, _time: f64, dx: &mut [f64]) {
-        dx.copy_from_slice(&self.eval().der);
+        dx.copy_from_slice(&self.eval::<false>().der);
     }
 
     fn calculate(&mut self, _time: f64) {
-        let e = self.eval();
+        let e = self.eval::<true>();
         self.force = e.force;
         self.q_a = e.q_a;
         self.q_b = e.q_b;
@@ -945,8 +952,18 @@ impl Model for HydraulicCylinder {
         self.p_hyd = self.p_a * e.q_a - self.p_b * e.q_b;
     }
 
+    fn state_jacobian(&self, _time: f64, jac: &mut Jacobian) -> bool {
+        let e = self.eval::<false>();
+        for (r, row) in e.d_der.iter().enumerate() {
+            for (c, value) in row.iter().enumerate() {
+                jac.set(r, c, *value);
+            }
+        }
+        true
+    }
+
     fn jacobian(&self, _time: f64, jac: &mut Jacobian) -> bool {
-        let e = self.eval();
+        let e = self.eval::<true>();
         let mut d_p_hyd: [f64; 8] =
             std::array::from_fn(|i| self.p_a * e.d_q_a[i] - self.p_b * e.d_q_b[i]);
         d_p_hyd[PA] += e.q_a;
@@ -956,9 +973,19 @@ impl Model for HydraulicCylinder {
             g[i] = 1.0;
             g
         };
-        let mut rows: Vec<[f64; 8]> = e.d_der.to_vec();
-        for vr in real_outputs::<Self>() {
-            rows.push(match vr {
+        let outputs = Self::VARIABLES
+            .iter()
+            .filter(|v| v.kind == VariableType::Real && v.causality == Causality::Output);
+        let mut fill = |r: usize, row: &[f64; 8]| {
+            for (c, value) in row.iter().enumerate() {
+                jac.set(r, c, *value);
+            }
+        };
+        for (r, row) in e.d_der.iter().enumerate() {
+            fill(r, row);
+        }
+        for (k, v) in outputs.enumerate() {
+            let row = match v.value_reference {
                 Self::VR_FORCE => e.d_force,
                 Self::VR_P_A => unit(PA),
                 Self::VR_P_B => unit(PB),
@@ -968,12 +995,8 @@ impl Model for HydraulicCylinder {
                 Self::VR_P_HYD => d_p_hyd,
                 Self::VR_K_H => e.d_k_h,
                 _ => return false,
-            });
-        }
-        for (r, row) in rows.iter().enumerate() {
-            for (c, value) in row.iter().enumerate() {
-                jac.set(r, c, *value);
-            }
+            };
+            fill(e.d_der.len() + k, &row);
         }
         true
     }
