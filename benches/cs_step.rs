@@ -21,7 +21,7 @@ use exosim::fmi2::export as x;
 use exosim::fmi2::{guid, instance_tolerance, DEFAULT_TOLERANCE};
 use exosim::import::logger::LogSink;
 use exosim::model::solver::{self, Method};
-use exosim::model::{Model, ModelInterface};
+use exosim::model::{Jacobian, Model, ModelInterface};
 use human_body::HumanBody as Body;
 use hydraulic_cylinder::HydraulicCylinder as Cyl;
 use pid_controller::PidController as Pid;
@@ -129,32 +129,102 @@ const LEG_REALS: [(u32, f64); 4] = [
 ];
 
 /// One communication step of the model itself, with the adapter's method and tolerance.
-fn step_model<M: Model>(model: &mut M, t: f64, first: f64) -> solver::StepReport {
-    step_with(M::INTEGRATOR, model, t, first)
+fn step_model<M: Model>(
+    model: &mut M,
+    t: f64,
+    first: f64,
+    ws: &mut solver::Workspace,
+) -> solver::StepReport {
+    step_with(M::INTEGRATOR, model, t, first, ws)
 }
 
-/// One communication step with a chosen diffsol method.
-fn step_with<M: Model>(method: Method, model: &mut M, t: f64, first: f64) -> solver::StepReport {
-    let rtol = instance_tolerance(DEFAULT_TOLERANCE);
-    solver::integrate_with(method, model, t, t + H, rtol, first).unwrap()
-}
-
-/// Mean internal steps per communication step over 1 s.
-fn internal_steps<M: Model>(
+/// One communication step with a chosen method, at that method's local tolerance for the
+/// default FMU tolerance.
+fn step_with<M: Model>(
     method: Method,
-    mut model: M,
-    mut inputs: impl FnMut(&mut M, f64),
-) -> f64 {
+    model: &mut M,
+    t: f64,
+    first: f64,
+    ws: &mut solver::Workspace,
+) -> solver::StepReport {
+    let rtol = instance_tolerance(method, DEFAULT_TOLERANCE);
+    solver::integrate_in(method, model, t, t + H, rtol, first, &[], ws).unwrap()
+}
+
+/// Integrator work per communication step, averaged over 1 s of the motion.
+#[derive(Clone, Copy, Debug, Default)]
+struct Work {
+    steps: f64,
+    f_evals: f64,
+    jacobians: f64,
+    lus: f64,
+}
+
+impl std::fmt::Display for Work {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(
+            f,
+            "{:.2} internal steps, {:.1} derivative evaluations, {:.2} Jacobians, {:.2} LU \
+             factorizations per 1 ms step",
+            self.steps, self.f_evals, self.jacobians, self.lus
+        )
+    }
+}
+
+/// What the integrator does per communication step over 1 s, as `fmi2DoStep` runs it.
+fn work<M: Model>(method: Method, mut model: M, mut inputs: impl FnMut(&mut M, f64)) -> Work {
     model.initialize(0.0).unwrap();
-    let (mut t, mut first, mut steps) = (0.0, 0.0, 0usize);
+    let mut ws = solver::Workspace::new::<M>();
+    let rtol = instance_tolerance(method, DEFAULT_TOLERANCE);
+    let (mut t, mut first, mut sum) = (0.0, 0.0, [0usize; 4]);
     for _ in 0..1000 {
         inputs(&mut model, t);
-        let r = step_with(method, &mut model, t, first);
+        let r =
+            solver::integrate_in(method, &mut model, t, t + H, rtol, first, &[], &mut ws).unwrap();
         first = r.last_step;
-        steps += r.steps;
+        sum[0] += r.steps;
+        sum[1] += r.f_evals;
+        sum[2] += r.jacobian_evals;
+        sum[3] += r.lu_factorizations;
         t += H;
     }
-    steps as f64 / 1000.0
+    let [steps, f_evals, jacobians, lus] = sum.map(|k| k as f64 / 1000.0);
+    Work {
+        steps,
+        f_evals,
+        jacobians,
+        lus,
+    }
+}
+
+/// Times one derivative evaluation, one Jacobian evaluation and one evaluation of the
+/// Jacobian's state rows (what the integrator asks for) of `model`: the floor of a step's cost.
+fn bench_floor<M: Model>(
+    group: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>,
+    name: &str,
+    model: &M,
+) {
+    let mut dx = vec![0.0; M::N_STATES];
+    group.bench_function(format!("{name}_derivatives"), |b| {
+        b.iter(|| {
+            black_box(model).derivatives(black_box(0.1), &mut dx);
+            black_box(dx[0])
+        })
+    });
+    let (rows, cols) = solver::jacobian_shape::<M>();
+    let mut jac = Jacobian::zeros(rows, cols);
+    group.bench_function(format!("{name}_jacobian"), |b| {
+        b.iter(|| {
+            black_box(model).jacobian(black_box(0.1), &mut jac);
+            black_box(jac.data[0])
+        })
+    });
+    group.bench_function(format!("{name}_state_jacobian"), |b| {
+        b.iter(|| {
+            black_box(model).state_jacobian(black_box(0.1), &mut jac);
+            black_box(jac.data[0])
+        })
+    });
 }
 
 /// Times set inputs + `fmi2DoStep` + get one output through the C function pointers of M.
@@ -190,19 +260,32 @@ fn bench(c: &mut Criterion) {
     let mut pid = Pid::default();
     pid.set_real(Pid::VR_Y_MAX, 1e6);
     pid.set_real(Pid::VR_K, 2.0);
-    let n_pid = internal_steps(Pid::INTEGRATOR, pid.clone(), |m, t| {
+    let pid_inputs = |m: &mut Pid, t: f64| {
         m.u_s = setpoint(t);
         m.u_m = 0.1;
-    });
-    let n_cyl = internal_steps(Cyl::INTEGRATOR, Cyl::default(), |m, t| {
-        [m.u, m.x, m.v] = motion(t);
-    });
-    let n_pm = internal_steps(Pm::INTEGRATOR, Pm::default(), |m, t| {
-        [m.u_a, m.u_b, m.theta_out, m.omega_out] = pneumatic_motion(t);
-    });
-    let n_trunk = internal_steps(Body::INTEGRATOR, Body::default(), |m, t| {
+    };
+    let cyl_inputs = |m: &mut Cyl, t: f64| [m.u, m.x, m.v] = motion(t);
+    let pm_inputs =
+        |m: &mut Pm, t: f64| [m.u_a, m.u_b, m.theta_out, m.omega_out] = pneumatic_motion(t);
+    println!(
+        "PidController ({:?}): {}",
+        Pid::INTEGRATOR,
+        work(Pid::INTEGRATOR, pid.clone(), pid_inputs)
+    );
+    println!(
+        "HydraulicCylinder ({:?}): {}",
+        Cyl::INTEGRATOR,
+        work(Cyl::INTEGRATOR, Cyl::default(), cyl_inputs)
+    );
+    println!(
+        "PneumaticMotor ({:?}): {}",
+        Pm::INTEGRATOR,
+        work(Pm::INTEGRATOR, Pm::default(), pm_inputs)
+    );
+    let n_trunk = work(Body::INTEGRATOR, Body::default(), |m, t| {
         m.hip_act_force = 100.0 * t.sin();
     });
+    println!("HumanBody trunk ({:?}): {n_trunk}", Body::INTEGRATOR);
     let mut leg = Body::default();
     for (vr, v) in LEG_INTS {
         leg.set_integer(vr, v);
@@ -210,21 +293,39 @@ fn bench(c: &mut Criterion) {
     for (vr, v) in LEG_REALS {
         leg.set_real(vr, v);
     }
-    let n_leg = internal_steps(Body::INTEGRATOR, leg, |m, t| {
+    let n_leg = work(Body::INTEGRATOR, leg, |m, t| {
         m.calculate(t);
         [m.knee_tau_in, m.hip_tau_in] = leg_torques(&[m.knee_q, m.knee_w, m.hip_q, m.hip_w]);
     });
-    println!("internal steps per 1 ms communication step: PidController {n_pid:.2}, HydraulicCylinder {n_cyl:.2}, PneumaticMotor {n_pm:.2}, HumanBody trunk {n_trunk:.2}, leg {n_leg:.2}");
+    println!("HumanBody leg ({:?}): {n_leg}", Body::INTEGRATOR);
+
+    // The floor: one derivative and one Jacobian evaluation, at a state of the bench's motions.
+    let mut group = c.benchmark_group("floor");
+    let mut m = pid.clone();
+    m.initialize(0.0).unwrap();
+    pid_inputs(&mut m, 0.1);
+    bench_floor(&mut group, "pid", &m);
+    let mut m = Cyl::default();
+    m.initialize(0.0).unwrap();
+    run_for(&mut m, 0.1, cyl_inputs);
+    bench_floor(&mut group, "hydraulic", &m);
+    let mut m = Pm::default();
+    m.initialize(0.0).unwrap();
+    run_for(&mut m, 0.1, pm_inputs);
+    bench_floor(&mut group, "pneumatic", &m);
+    group.finish();
 
     let mut group = c.benchmark_group("cs_step_1ms");
+    let pid_proto = pid.clone();
     let mut model = pid;
     model.initialize(0.0).unwrap();
     let (mut t, mut first) = (0.0, 0.0);
+    let mut ws = solver::Workspace::new::<Pid>();
     group.bench_function("pid_rust_model_direct", |b| {
         b.iter(|| {
             model.u_s = setpoint(t);
             model.u_m = 0.1;
-            first = step_model(&mut model, t, first).last_step;
+            first = step_model(&mut model, t, first, &mut ws).last_step;
             t += H;
             model.calculate(t);
             black_box(model.y)
@@ -263,25 +364,14 @@ fn bench(c: &mut Criterion) {
 
     // The integrator choice of the pneumatic motor (stiff through the harmonic drive and the
     // efficiency switch), as for the cylinder below.
-    let mut group = c.benchmark_group("pneumatic_method_1ms");
-    for method in [Method::Esdirk34, Method::TrBdf2, Method::Bdf] {
-        let steps = internal_steps(method, Pm::default(), |m, t| {
-            [m.u_a, m.u_b, m.theta_out, m.omega_out] = pneumatic_motion(t);
-        });
-        println!("PneumaticMotor with {method:?}: {steps:.2} internal steps per 1 ms step");
-        let mut model = Pm::default();
-        model.initialize(0.0).unwrap();
-        let (mut t, mut first) = (0.0, 0.0);
-        group.bench_function(format!("{method:?}"), |b| {
-            b.iter(|| {
-                [model.u_a, model.u_b, model.theta_out, model.omega_out] = pneumatic_motion(t);
-                first = step_with(method, &mut model, t, first).last_step;
-                t += H;
-                black_box(model.phi)
-            })
-        });
-    }
-    group.finish();
+    method_group(
+        c,
+        "pneumatic_method_1ms",
+        "PneumaticMotor",
+        &Pm::default(),
+        pm_inputs,
+        |m| m.phi,
+    );
 
     // HumanBody: seed 004's trunk configuration and the free-leg configuration, through the ABI.
     let mut group = c.benchmark_group("human_body_1ms");
@@ -325,23 +415,68 @@ fn bench(c: &mut Criterion) {
     }
     group.finish();
 
-    // The method choice of src/model/solver.rs, on the stiff model: diffsol's three stiff
-    // schemes restarted per communication step, same tolerance, same motion.
-    let mut group = c.benchmark_group("hydraulic_method_1ms");
-    for method in [Method::Esdirk34, Method::TrBdf2, Method::Bdf] {
-        let steps = internal_steps(method, Cyl::default(), |m, t| {
-            [m.u, m.x, m.v] = motion(t);
-        });
-        println!("HydraulicCylinder with {method:?}: {steps:.2} internal steps per 1 ms step");
-        let mut model = Cyl::default();
+    // The method choice of src/model/solver.rs, on the stiff model: the RODAS4 fast path and
+    // diffsol's three stiff schemes restarted per communication step, each at its local
+    // tolerance for the default FMU tolerance, same motion.
+    method_group(
+        c,
+        "hydraulic_method_1ms",
+        "HydraulicCylinder",
+        &Cyl::default(),
+        cyl_inputs,
+        |m| m.p_a,
+    );
+    method_group(
+        c,
+        "pid_method_1ms",
+        "PidController",
+        &pid_proto,
+        pid_inputs,
+        |m| m.x_i,
+    );
+}
+
+/// Integrates `model` over `t_end` in 1 ms steps with its own method.
+fn run_for<M: Model>(model: &mut M, t_end: f64, inputs: impl Fn(&mut M, f64)) {
+    let mut ws = solver::Workspace::new::<M>();
+    let (mut t, mut first) = (0.0, 0.0);
+    while t < t_end {
+        inputs(model, t);
+        first = step_model(model, t, first, &mut ws).last_step;
+        t += H;
+    }
+}
+
+/// Times one 1 ms step of `M` on the Rust model with each method, printing the work of each.
+fn method_group<M: Model>(
+    c: &mut Criterion,
+    group_name: &str,
+    name: &str,
+    proto: &M,
+    inputs: impl Fn(&mut M, f64) + Copy,
+    probe: impl Fn(&M) -> f64,
+) {
+    let mut group = c.benchmark_group(group_name);
+    for method in [
+        Method::Rodas4,
+        Method::Esdirk34,
+        Method::TrBdf2,
+        Method::Bdf,
+    ] {
+        println!(
+            "{name} with {method:?}: {}",
+            work(method, proto.clone(), inputs)
+        );
+        let mut model = proto.clone();
         model.initialize(0.0).unwrap();
+        let mut ws = solver::Workspace::new::<M>();
         let (mut t, mut first) = (0.0, 0.0);
         group.bench_function(format!("{method:?}"), |b| {
             b.iter(|| {
-                [model.u, model.x, model.v] = motion(t);
-                first = step_with(method, &mut model, t, first).last_step;
+                inputs(&mut model, t);
+                first = step_with(method, &mut model, t, first, &mut ws).last_step;
                 t += H;
-                black_box(model.p_a)
+                black_box(probe(&model))
             })
         });
     }

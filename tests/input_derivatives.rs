@@ -11,7 +11,7 @@ mod common;
 use common::{vr, Fmu};
 use exosim::fmi2::abi::fmi2Status::*;
 use exosim::fmi2::export as x;
-use exosim::model::solver::{integrate_driven, InputPolynomial};
+use exosim::model::solver::{integrate_driven, InputPolynomial, Method};
 use exosim::model::{Model, ModelInterface};
 use hydraulic_cylinder::HydraulicCylinder as Cyl;
 
@@ -33,7 +33,8 @@ fn cubic(t: f64) -> (f64, [f64; 3]) {
     )
 }
 
-/// F at the communication points with the input following `law` continuously (rtol 1e-12).
+/// F at the communication points with the input following `law` continuously (diffsol's BDF at
+/// rtol 1e-12: another method than the FMU's RODAS4, so the check is not the path against itself).
 fn reference(law: Law) -> Vec<f64> {
     let mut m = Cyl {
         x: 0.025,
@@ -50,7 +51,7 @@ fn reference(law: Law) -> Vec<f64> {
             value,
             derivatives,
         };
-        let r = integrate_driven(Cyl::INTEGRATOR, &mut m, t, t + H, 1e-12, first, &[p]).unwrap();
+        let r = integrate_driven(Method::Bdf, &mut m, t, t + H, 1e-12, first, &[p]).unwrap();
         first = r.last_step;
         m.calculate(t + H);
         out.push(m.get_real(vr::<Cyl>("F")).unwrap());

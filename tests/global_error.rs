@@ -1,0 +1,308 @@
+//! Honest error control: with the user's tolerance `tol` (the FMU's `solver.relativeTolerance`),
+//! every state at every communication point stays within `tol` times the state's range (over
+//! the run) of a tight reference, for the PID analytic cases of physics.md, the cylinder's
+//! valve-driven motion of `benches/cs_step.rs` (and the pneumatic motor's, see its test), at
+//! H = 1e-4, 1e-3, 1e-2 s and tol = 1e-6, 1e-9.
+//! The steps run exactly as `fmi2DoStep` runs them: the model's method at
+//! `instance_tolerance(method, tol)`, the workspace and the proposed step kept between steps.
+//!
+//! The reference is RODAS4 at local tolerance 1e-14. That it has converged is checked against
+//! itself at 1e-13 (within 1e-11 of the range), that it is not RODAS4 agreeing with itself
+//! against diffsol's BDF at 1e-12 (an independent multistep method, itself good to a few 1e-9
+//! of the range on the PID and the motor and 2e-8 on the cylinder). Run with `-- --nocapture` to see the
+//! measured error-to-tolerance ratios behind `Method::tolerance_factor`
+//! (`GLOBAL_ERROR_METHOD=esdirk34|bdf|rodas4` measures another method, `GLOBAL_ERROR_DETAIL=1`
+//! prints every state's error, `GLOBAL_ERROR_REPORT_ONLY=1` reports without failing).
+
+use exosim::fmi2::instance_tolerance;
+use exosim::model::solver::{integrate_driven, integrate_in, InputPolynomial, Method, Workspace};
+use exosim::model::{Model, ModelInterface};
+use hydraulic_cylinder::HydraulicCylinder as Cyl;
+use pid_controller::PidController as Pid;
+use pneumatic_motor::PneumaticMotor as Pm;
+
+const STEPS: [f64; 3] = [1e-4, 1e-3, 1e-2];
+/// Local relative tolerance of the RODAS4 reference.
+const REFERENCE_RTOL: f64 = 1e-14;
+/// How far (fraction of each state's range) the reference may be from diffsol's BDF at 1e-12:
+/// BDF's own error, measured worst 2.1e-8 (the cylinder at H = 1e-3 s with input slopes); the
+/// PID and the motor agree to 1e-9 and better.
+const REFERENCE_AGREEMENT: f64 = 5e-8;
+/// How far the reference may move when its local tolerance is 10 times looser: it has converged
+/// far below the 1e-9 the tests ask of the FMU's path.
+const REFERENCE_CONVERGED: f64 = 1e-11;
+
+/// States at every communication point up to `t_end`, with `inputs` applied before each step
+/// (returning the inputs that follow polynomials over it, if any); `step` integrates one step
+/// given the proposed first internal step and returns the next one.
+fn run<M: Model>(
+    mut m: M,
+    h: f64,
+    t_end: f64,
+    inputs: &impl Fn(&mut M, f64) -> Vec<InputPolynomial>,
+    mut step: impl FnMut(&mut M, f64, f64, f64, &[InputPolynomial]) -> f64,
+) -> Vec<Vec<f64>> {
+    m.initialize(0.0).unwrap();
+    let n = (t_end / h).round() as usize;
+    let mut first = 0.0;
+    let mut out = Vec::with_capacity(n);
+    for i in 0..n {
+        let t = i as f64 * h;
+        let driven = inputs(&mut m, t);
+        first = step(&mut m, t, (i + 1) as f64 * h, first, &driven);
+        let mut x = vec![0.0; M::N_STATES];
+        m.get_states(&mut x);
+        out.push(x);
+    }
+    out
+}
+
+/// Largest error of any state at any point as a fraction of that state's range in `reference`.
+/// A state that the reference keeps constant must stay exactly that constant.
+fn worst(got: &[Vec<f64>], reference: &[Vec<f64>], what: &str) -> f64 {
+    let mut worst = 0.0f64;
+    for i in 0..reference[0].len() {
+        let (lo, hi) = reference
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
+                (l.min(x[i]), h.max(x[i]))
+            });
+        if hi == lo {
+            assert!(
+                got.iter().all(|x| x[i] == lo),
+                "{what}: state {i} should stay {lo}"
+            );
+            continue;
+        }
+        let w = got
+            .iter()
+            .zip(reference)
+            .map(|(x, r)| (x[i] - r[i]).abs() / (hi - lo))
+            .fold(0.0, f64::max);
+        if std::env::var_os("GLOBAL_ERROR_DETAIL").is_some() {
+            println!("  {what} state {i}: range [{lo:e}, {hi:e}], worst {w:.2e} of it");
+        }
+        worst = worst.max(w);
+    }
+    worst
+}
+
+/// The check of the module doc for one model and input history.
+fn check<M: Model>(name: &str, model: M, t_end: f64, inputs: impl Fn(&mut M, f64)) {
+    let held = move |m: &mut M, t: f64| {
+        inputs(m, t);
+        Vec::new()
+    };
+    check_within(name, model, t_end, held, &[(1e-6, 1.0), (1e-9, 1.0)]);
+}
+
+/// The check with `(tolerance, allowed error as a multiple of it)` pairs.
+fn check_within<M: Model>(
+    name: &str,
+    model: M,
+    t_end: f64,
+    inputs: impl Fn(&mut M, f64) -> Vec<InputPolynomial>,
+    tolerances: &[(f64, f64)],
+) {
+    for h in STEPS {
+        let reference = run(model.clone(), h, t_end, &inputs, |m, t0, t1, first, d| {
+            integrate_driven(Method::Rodas4, m, t0, t1, REFERENCE_RTOL, first, d)
+                .unwrap()
+                .last_step
+        });
+        let looser = run(model.clone(), h, t_end, &inputs, |m, t0, t1, first, d| {
+            integrate_driven(Method::Rodas4, m, t0, t1, 10.0 * REFERENCE_RTOL, first, d)
+                .unwrap()
+                .last_step
+        });
+        let converged = worst(&looser, &reference, name);
+        let bdf = run(model.clone(), h, t_end, &inputs, |m, t0, t1, _, d| {
+            integrate_driven(Method::Bdf, m, t0, t1, 1e-12, 0.0, d)
+                .unwrap()
+                .last_step
+        });
+        let agreement = worst(&bdf, &reference, name);
+        println!(
+            "{name} H {h:e}: reference vs BDF 1e-12 {agreement:.1e}, vs itself at 10x the \
+             tolerance {converged:.1e} of range"
+        );
+        assert!(
+            agreement <= REFERENCE_AGREEMENT,
+            "{name} at H = {h}: the RODAS4 reference is {agreement:e} of a range off BDF"
+        );
+        assert!(
+            converged <= REFERENCE_CONVERGED,
+            "{name} at H = {h}: the RODAS4 reference moves {converged:e} of a range at 10x rtol"
+        );
+        for &(tol, allowed) in tolerances {
+            let method = match std::env::var("GLOBAL_ERROR_METHOD").as_deref() {
+                Ok("esdirk34") => Method::Esdirk34,
+                Ok("bdf") => Method::Bdf,
+                Ok("rodas4") => Method::Rodas4,
+                _ => M::INTEGRATOR,
+            };
+            let rtol = instance_tolerance(method, tol);
+            let mut ws = Workspace::new::<M>();
+            let mut steps = 0;
+            let got = run(model.clone(), h, t_end, &inputs, |m, t0, t1, first, d| {
+                let r = integrate_in(method, m, t0, t1, rtol, first, d, &mut ws).unwrap();
+                steps += r.steps;
+                r.last_step
+            });
+            let err = worst(&got, &reference, name);
+            println!(
+                "{name} H {h:e} tol {tol:e} ({method:?}): worst error {err:.2e} of range = \
+                 {:.2} x tol = {:.2} x local tol; {:.2} internal steps per communication step",
+                err / tol,
+                err / rtol,
+                steps as f64 / reference.len() as f64
+            );
+            assert!(
+                err <= allowed * tol || std::env::var_os("GLOBAL_ERROR_REPORT_ONLY").is_some(),
+                "{name} at H = {h}, tol = {tol}: a state is {err:e} of its range off the reference \
+                 (allowed {allowed} x tol)"
+            );
+        }
+    }
+}
+
+fn pid(params: &[(u32, f64)]) -> Pid {
+    let mut m = Pid::default();
+    for &(vr, v) in params {
+        m.set_real(vr, v);
+    }
+    m
+}
+
+/// Case A of physics.md: k = 2, Ti = 0.5, Td = 0.1, Nd = 10, no setpoint weight in D.
+const CASE_A: [(u32, f64); 6] = [
+    (Pid::VR_K, 2.0),
+    (Pid::VR_TI, 0.5),
+    (Pid::VR_TD, 0.1),
+    (Pid::VR_ND, 10.0),
+    (Pid::VR_WD, 0.0),
+    (Pid::VR_Y_MAX, 1e6),
+];
+
+#[test]
+fn pid_case_a_setpoint_step() {
+    let mut m = pid(&CASE_A);
+    m.u_s = 1.0;
+    check("PID case A", m, 1.0, |_, _| {});
+}
+
+#[test]
+fn pid_case_b_derivative_kick() {
+    let mut m = pid(&CASE_A);
+    m.u_m = 1.0;
+    check("PID case B", m, 1.0, |_, _| {});
+}
+
+#[test]
+fn pid_case_c_saturated_pi() {
+    let mut m = pid(&[
+        (Pid::VR_K, 2.0),
+        (Pid::VR_TI, 0.5),
+        (Pid::VR_NI, 0.9),
+        (Pid::VR_Y_MAX, 1.0),
+    ]);
+    m.u_s = 1.0;
+    m.controller_type = 2;
+    check("PID case C", m, 3.0, |_, _| {});
+}
+
+#[test]
+fn pid_bench_setpoint_sine() {
+    let m = pid(&[(Pid::VR_Y_MAX, 1e6), (Pid::VR_K, 2.0)]);
+    check("PID sine", m, 1.0, |m, t| {
+        m.u_s = (2.0 * std::f64::consts::PI * t).sin();
+        m.u_m = 0.1;
+    });
+}
+
+/// Valve command, rod position and velocity of the bench's valve-driven motion.
+fn motion(t: f64) -> [f64; 3] {
+    let w = 2.0 * std::f64::consts::PI;
+    [
+        0.5 * (2.0 * w * t).sin(),
+        0.025 + 0.01 * (w * t).sin(),
+        0.01 * w * (w * t).cos(),
+    ]
+}
+
+#[test]
+fn cylinder_valve_driven_motion() {
+    check("Cylinder motion", Cyl::default(), 0.5, |m, t| {
+        [m.u, m.x, m.v] = motion(t);
+    });
+}
+
+/// Valve voltages and output-shaft angle and speed of the bench's pneumatic motion: valves
+/// modulating in opposition, the output swinging 0.5 rad at 0.5 Hz.
+fn pneumatic_motion(t: f64) -> [f64; 4] {
+    let w = 2.0 * std::f64::consts::PI;
+    let s = (w * t).sin();
+    [
+        5.0 + 4.0 * s,
+        5.0 - 4.0 * s,
+        0.5 * (0.5 * w * t).sin(),
+        0.25 * w * (0.5 * w * t).cos(),
+    ]
+}
+
+/// Beyond the issue's cases: the pneumatic motor keeps diffsol's ESDIRK34 (at its 1e-3
+/// factor). Its efficiency blend switches with the sign of the power, which no error estimate
+/// sees well: measured worst 1.04 x the tolerance at 1e-6 (H = 1e-2 s) and 4-6 x at 1e-9, in
+/// the harmonic drive's rotor speed, twist and sensor torque (RODAS4 at its factor: 5 x at 1e-6).
+/// Bounded here as measured, so that a change of method or model that makes it worse fails.
+#[test]
+fn pneumatic_motor_valves_modulating() {
+    let inputs = |m: &mut Pm, t: f64| {
+        [m.u_a, m.u_b, m.theta_out, m.omega_out] = pneumatic_motion(t);
+        Vec::new()
+    };
+    check_within(
+        "PneumaticMotor",
+        Pm::default(),
+        0.5,
+        inputs,
+        &[(1e-6, 1.5), (1e-9, 8.0)],
+    );
+}
+
+/// Rates of the bench's valve-driven motion (valve command, rod position, rod velocity).
+fn motion_rates(t: f64) -> [f64; 3] {
+    let w = 2.0 * std::f64::consts::PI;
+    [
+        w * (2.0 * w * t).cos(),
+        0.01 * w * (w * t).cos(),
+        -0.01 * w * w * (w * t).sin(),
+    ]
+}
+
+/// The same motion with the inputs given as (value, slope) at each communication point, as a
+/// master with `fmi2SetRealInputDerivatives` gives them: the fast path then integrates with time
+/// as an extra unknown, which this checks against the reference driven the same way.
+#[test]
+fn cylinder_valve_driven_motion_with_input_slopes() {
+    let inputs = |m: &mut Cyl, t: f64| {
+        let (values, rates) = (motion(t), motion_rates(t));
+        [m.u, m.x, m.v] = values;
+        [Cyl::VR_U, Cyl::VR_X, Cyl::VR_V]
+            .iter()
+            .zip(values.iter().zip(rates))
+            .map(|(&vr, (&value, rate))| InputPolynomial {
+                vr,
+                value,
+                derivatives: [rate, 0.0, 0.0],
+            })
+            .collect()
+    };
+    check_within(
+        "Cylinder motion, input slopes",
+        Cyl::default(),
+        0.5,
+        inputs,
+        &[(1e-6, 1.0), (1e-9, 1.0)],
+    );
+}
