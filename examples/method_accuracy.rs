@@ -1,5 +1,6 @@
-//! Accuracy and cost of diffsol's stiff schemes inside 1 ms / 10 ms communication steps, on the
-//! two FMU models: the measurement behind each model's `Model::INTEGRATOR`.
+//! Accuracy and cost of the RODAS4 fast path and diffsol's stiff schemes inside 1 ms / 10 ms communication steps, on the
+//! two FMU models, at the same local tolerances (the global-error side is
+//! `tests/global_error.rs`).
 //! Run: `cargo run --release --example method_accuracy`.
 //!
 //! HydraulicCylinder: valve and velocity steps on a 1e-2 s grid for 0.3 s; F at the grid points
@@ -66,7 +67,7 @@ fn run_pid(method: Method, rtol: f64) -> (f64, usize) {
 fn main() {
     let (reference, _, _) = run_cylinder(Method::Esdirk34, 1e-13, 1e-3);
     let peak = reference.iter().fold(0.0f64, |a, b| a.max(b.abs()));
-    for method in [Method::Esdirk34, Method::TrBdf2, Method::Bdf] {
+    for method in [Method::Rodas4, Method::Esdirk34, Method::TrBdf2, Method::Bdf] {
         for h in [1e-3, 1e-2] {
             for rtol in [1e-7, 1e-8, 1e-9] {
                 let (f, steps, secs) = run_cylinder(method, rtol, h);
@@ -85,7 +86,7 @@ fn main() {
         }
     }
     let exact = 2.0 * (-1.0 - 2.0 - 10.0 * (-100.0f64).exp());
-    for method in [Method::Esdirk34, Method::TrBdf2, Method::Bdf] {
+    for method in [Method::Rodas4, Method::Esdirk34, Method::TrBdf2, Method::Bdf] {
         let (y, steps) = run_pid(method, 1e-9);
         println!(
             "PidController {method:?} rtol 1e-9: y(1) relative error {:.2e}, {steps} internal steps",

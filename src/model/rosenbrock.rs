@@ -110,6 +110,7 @@ fn run<M: Model, const N: usize, const S: usize>(
             1.0
         }
     });
+    let inverse: [f64; S] = nominal.map(|v| 1.0 / v);
     let mut x0 = [0.0; S];
     model.get_states(&mut x0[..n]);
     let drive = |m: &mut M, tau: f64| {
@@ -136,7 +137,7 @@ fn run<M: Model, const N: usize, const S: usize>(
     // y = (x / nominal, tau - t0): the model's time is t0 + y[n] in both closures, so the
     // system is autonomous and the Jacobian's last column is df/dtau. Without driven inputs
     // (S = N) the derivatives do not depend on time and tau is numeris's t.
-    let y0 = Vector::<f64, S>::from_array(std::array::from_fn(|i| x0[i] / nominal[i]));
+    let y0 = Vector::<f64, S>::from_array(std::array::from_fn(|i| x0[i] * inverse[i]));
     let cell = RefCell::new((model, ws));
     let jacobian_evals = std::cell::Cell::new(0usize);
     let states_at = |t: f64, y: &Vector<f64, S>| -> ([f64; S], f64) {
@@ -153,7 +154,7 @@ fn run<M: Model, const N: usize, const S: usize>(
         m.derivatives(tau, &mut dx[..n]);
         Vector::from_array(std::array::from_fn(|i| {
             if i < n {
-                dx[i] / nominal[i]
+                dx[i] * inverse[i]
             } else {
                 1.0
             }
@@ -170,7 +171,7 @@ fn run<M: Model, const N: usize, const S: usize>(
         let mut out = Matrix::<f64, S, S>::zeros();
         for r in 0..n {
             for c in 0..n {
-                out[(r, c)] = ws.jacobian.get(r, c) * nominal[c] / nominal[r];
+                out[(r, c)] = ws.jacobian.get(r, c) * nominal[c] * inverse[r];
             }
             if !with_time {
                 continue;
@@ -183,7 +184,7 @@ fn run<M: Model, const N: usize, const S: usize>(
                     dfdt += ws.jacobian.get(r, col) * p.rate_at(tau - t0);
                 }
             }
-            out[(r, n)] = dfdt / nominal[r];
+            out[(r, n)] = dfdt * inverse[r];
         }
         out
     };

@@ -392,9 +392,11 @@ def fmpy_jacobi(pid_fmu, lag_fmu, tmp_path):
     rows = [record()]
     n = int(round(STOP / H))
     for i in range(n):
-        t = i * round(H * NS) / NS  # exosim's clock: integer ns, divided by 1e9
+        # exosim's clock: integer ns, divided by 1e9; the step is the difference of two such times
+        t = i * round(H * NS) / NS
+        h = (i + 1) * round(H * NS) / NS - t
         for s, _ in fmus.values():
-            s.doStep(currentCommunicationPoint=t, communicationStepSize=H)
+            s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
         rows.append(record())
         transfer()
     for s, _ in fmus.values():
@@ -407,8 +409,10 @@ def fmpy_jacobi(pid_fmu, lag_fmu, tmp_path):
 def test_ssp_system_exosim_jacobi_matches_libcosim_and_fmpy_loop(exosim_cli, loop_ssp, pid_fmu, lag_fmu, tmp_path):
     """The PID + Lag loop from one .ssp by exosim (--algorithm jacobi), libcosim and an fmpy
     Jacobi loop: every recorded sample agrees within 1e-9 relative to the signal's largest
-    magnitude (measured: libcosim 0 bit for bit; the fmpy loop 1e-14, a rounding-level difference
-    in the PID's internal adaptive substeps whose cause was not pinned down).
+    magnitude (measured: libcosim 0 bit for bit, the fmpy loop likewise). The fmpy loop passes the
+    step exosim passes, the difference of two integer-nanosecond times, which differs from H by
+    rounding: with H itself the PID's error-controlled internal steps differ and so do the results,
+    by up to the integrator's error (8e-9 measured; solver.relativeTolerance 1e-6 bounds it).
 
     How the conventions are aligned: libcosim's fixed_step_algorithm::initialize sets start
     values in Instantiated, calls setupExperiment + enterInitializationMode, runs N (= number of
