@@ -67,7 +67,12 @@ fn run_pid(method: Method, rtol: f64) -> (f64, usize) {
 fn main() {
     let (reference, _, _) = run_cylinder(Method::Esdirk34, 1e-13, 1e-3);
     let peak = reference.iter().fold(0.0f64, |a, b| a.max(b.abs()));
-    for method in [Method::Rodas4, Method::Esdirk34, Method::TrBdf2, Method::Bdf] {
+    for method in [
+        Method::Rodas4,
+        Method::Esdirk34,
+        Method::TrBdf2,
+        Method::Bdf,
+    ] {
         for h in [1e-3, 1e-2] {
             for rtol in [1e-7, 1e-8, 1e-9] {
                 let (f, steps, secs) = run_cylinder(method, rtol, h);
@@ -86,7 +91,12 @@ fn main() {
         }
     }
     let exact = 2.0 * (-1.0 - 2.0 - 10.0 * (-100.0f64).exp());
-    for method in [Method::Rodas4, Method::Esdirk34, Method::TrBdf2, Method::Bdf] {
+    for method in [
+        Method::Rodas4,
+        Method::Esdirk34,
+        Method::TrBdf2,
+        Method::Bdf,
+    ] {
         let (y, steps) = run_pid(method, 1e-9);
         println!(
             "PidController {method:?} rtol 1e-9: y(1) relative error {:.2e}, {steps} internal steps",
