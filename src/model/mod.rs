@@ -307,7 +307,9 @@ pub trait Model:
 
     /// Analytic Jacobian (see [`Jacobian`] for the layout); returns `false` when the model has
     /// none, in which case finite differences are used (and co-simulation steps run on diffsol).
-    /// The answer must not change over the model's life. With a Jacobian the default
+    /// The answer must not change over the model's life, and every entry of the rows the model
+    /// fills must be written at every call (the buffer is reused between calls, so an entry
+    /// left out would keep an earlier value). With a Jacobian the default
     /// [`solver::Method::Rodas4`] assumes the derivatives depend on time only through the
     /// inputs; a model whose derivatives depend on time explicitly picks a diffsol method.
     fn jacobian(&self, _time: f64, _jac: &mut Jacobian) -> bool {

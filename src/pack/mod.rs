@@ -555,8 +555,10 @@ pub fn documentation<M: Model>() -> String {
         "<p>FMI 2.0, Model Exchange and Co-Simulation in one binary. In Co-Simulation the inputs are held \
          constant over each communication step (or follow the derivatives given by \
          <code>fmi2SetRealInputDerivatives</code>) and the states are integrated by an L-stable, \
-         error-controlled method ({}) whose global error at the communication points the relative \
-         tolerance <code>{}</code> (default {}) bounds. Exported by exosim {}.</p>",
+         error-controlled method ({}; diffsol's ESDIRK34 where a model has no analytic Jacobian) whose \
+         global error at the communication points, relative to each state's range, the relative \
+         tolerance <code>{}</code> (default {}) is to bound (measured cases and exceptions: the \
+         project's README). Exported by exosim {}.</p>",
         M::INTEGRATOR.description(),
         fmi2::TOLERANCE_NAME,
         fmi2::DEFAULT_TOLERANCE,

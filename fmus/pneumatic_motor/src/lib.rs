@@ -1200,8 +1200,8 @@ impl Model for PneumaticMotor {
     /// moving the shaft): 18.0 internal steps and 34.9 us per 1 ms step, against 47.6 steps and
     /// 32.1 us for BDF and 70 steps and 66 us for TR-BDF2. BDF's 8 % is kept for when its accuracy
     /// on this model has been measured; the fmpy cross-check passes with ESDIRK34. The RODAS4
-    /// fast path takes 4.4 steps and a quarter of the time, but ends up to 5 x the tolerance off
-    /// a tight reference at 1e-6 where ESDIRK34 stays within it (`tests/global_error.rs`).
+    /// fast path takes 4.8 steps and under a third of the time, but ends up to 5 x the tolerance
+    /// off a tight reference at 1e-6 where ESDIRK34 ends at most 1.04 x (`tests/global_error.rs`).
     const INTEGRATOR: Method = Method::Esdirk34;
 
     fn validate(&self) -> Result<(), String> {
