@@ -21,7 +21,9 @@ use std::cell::RefCell;
 use numeris::ode::{AdaptiveSettings, OdeError, Rosenbrock, RODAS4};
 use numeris::{Matrix, Vector};
 
-use super::solver::{clamp_to_range, InputPolynomial, StepReport, MAX_INTERNAL_STEPS};
+use super::solver::{
+    clamp_to_range, set_driven_inputs, InputPolynomial, StepReport, MAX_INTERNAL_STEPS,
+};
 use super::{Jacobian, Model};
 
 /// Largest state count the fast path takes (larger models use diffsol).
@@ -113,11 +115,7 @@ fn run<M: Model, const N: usize, const S: usize>(
     let inverse: [f64; S] = nominal.map(|v| 1.0 / v);
     let mut x0 = [0.0; S];
     model.get_states(&mut x0[..n]);
-    let drive = |m: &mut M, tau: f64| {
-        for p in inputs {
-            m.set_real(p.vr, clamp_to_range::<M>(p.vr, p.at(tau - t0)));
-        }
-    };
+    let drive = |m: &mut M, tau: f64| set_driven_inputs(m, inputs, tau - t0);
     if ws.analytic.is_none() {
         ws.analytic = Some(model.state_jacobian(t0, &mut ws.jacobian));
     }

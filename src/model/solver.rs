@@ -158,6 +158,14 @@ impl InputPolynomial {
     }
 }
 
+/// Sets each input of `inputs` to its polynomial `since_start` seconds after the step's start,
+/// clamped to the input's declared range.
+pub fn set_driven_inputs<M: Model>(model: &mut M, inputs: &[InputPolynomial], since_start: f64) {
+    for p in inputs {
+        model.set_real(p.vr, clamp_to_range::<M>(p.vr, p.at(since_start)));
+    }
+}
+
 /// [`integrate_with`] with the `inputs` following their polynomials over the interval (set on
 /// the model at every evaluation, clamped to each input's declared `min`/`max`, as the FMU
 /// clamps a value set from outside); on success they hold their values at `t1`.
@@ -192,9 +200,7 @@ pub fn integrate_in<M: Model>(
     let n = M::N_STATES;
     if n == 0 || t1 <= t0 {
         if t1 > t0 {
-            for p in inputs {
-                model.set_real(p.vr, clamp_to_range::<M>(p.vr, p.at(t1 - t0)));
-            }
+            set_driven_inputs(model, inputs, t1 - t0);
         }
         return Ok(StepReport::default());
     }
@@ -223,11 +229,7 @@ fn integrate_diffsol<M: Model>(
     first_step: f64,
     inputs: &[InputPolynomial],
 ) -> Result<StepReport, String> {
-    let drive = |m: &mut M, t: f64| {
-        for p in inputs {
-            m.set_real(p.vr, clamp_to_range::<M>(p.vr, p.at(t - t0)));
-        }
-    };
+    let drive = |m: &mut M, t: f64| set_driven_inputs(m, inputs, t - t0);
     let n = M::N_STATES;
     drive(model, t0);
     let mut x0 = vec![0.0; n];
