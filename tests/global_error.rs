@@ -250,11 +250,11 @@ fn pneumatic_motion(t: f64) -> [f64; 4] {
     ]
 }
 
-/// Beyond the cases: the pneumatic motor keeps diffsol's ESDIRK34 (at its 1e-3
-/// factor). Its efficiency blend switches with the sign of the power, which no error estimate
-/// sees well: measured worst 1.04 x the tolerance at 1e-6 (H = 1e-2 s) and 4-6 x at 1e-9, in
-/// the harmonic drive's rotor speed, twist and sensor torque (RODAS4 at its factor: 5 x at 1e-6).
-/// Bounded here as measured, so that a change of method or model that makes it worse fails.
+/// Beyond the cases: the pneumatic motor, whose efficiency blend switches with the sign
+/// of the power and whose harmonic drive is stiff, at the same bound as the others. RODAS4 (its
+/// integrator) measured worst 0.40 x the tolerance (H = 1e-2 s, 1e-6); diffsol's ESDIRK34, its
+/// integrator before, ended 1.04 x off at 1e-6 and 4-6 x at 1e-9
+/// (`GLOBAL_ERROR_METHOD=esdirk34 GLOBAL_ERROR_REPORT_ONLY=1`).
 #[test]
 fn pneumatic_motor_valves_modulating() {
     let inputs = |m: &mut Pm, t: f64| {
@@ -266,7 +266,7 @@ fn pneumatic_motor_valves_modulating() {
         Pm::default(),
         0.5,
         inputs,
-        &[(1e-6, 1.5), (1e-9, 8.0)],
+        &[(1e-6, 1.0), (1e-9, 1.0)],
     );
 }
 

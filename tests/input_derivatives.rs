@@ -286,7 +286,8 @@ fn an_input_polynomial_leaving_the_range_is_clamped_with_a_warning() {
     );
 }
 
-/// The fast path's df/dt (time appended as an unknown, its Jacobian column df/du du/dt): RODAS4
+/// The fast path's df/dt (the stages' `h d_i df/dt` term, df/du du/dt from the Jacobian's input
+/// columns, which a model's `state_jacobian` must fill too): RODAS4
 /// has order 4, so it integrates the PID's integrator state under a setpoint ramp,
 /// der(x_i) = (u_s(t) - u_m)/Ti with u_s = a t, to the exact x_i = a t^2/(2 Ti) in any steps,
 /// whatever the tolerance; with the df/dt term missing or wrong the stages would be off at

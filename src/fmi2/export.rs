@@ -49,11 +49,20 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
         .unwrap_or_else(|| "unknown panic".into())
 }
 
+/// What the panic hook needs to know of a thread: how many FMI calls of it are inside
+/// [`catch_panic`] now, and the message and location of the last panic caught inside one.
+struct FmiCalls {
+    depth: Cell<u32>,
+    caught_panic: RefCell<Option<String>>,
+}
+
 thread_local! {
-    /// How many FMI calls of this thread are inside [`catch_panic`] now.
-    static INSIDE_FMI_CALL: Cell<u32> = const { Cell::new(0) };
-    /// The message and location of the last panic caught inside an FMI call.
-    static CAUGHT_PANIC: RefCell<Option<String>> = const { RefCell::new(None) };
+    static FMI_CALLS: FmiCalls = const {
+        FmiCalls {
+            depth: Cell::new(0),
+            caught_panic: RefCell::new(None),
+        }
+    };
 }
 
 /// Installs (once per binary) the panic hook: a panic inside an FMI call prints nothing on the
@@ -70,7 +79,7 @@ fn install_panic_hook() {
     HOOK.call_once(|| {
         let previous = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {
-            if INSIDE_FMI_CALL.try_with(Cell::get).unwrap_or(0) == 0 {
+            if FMI_CALLS.try_with(|c| c.depth.get()).unwrap_or(0) == 0 {
                 return previous(info);
             }
             let location = info
@@ -78,7 +87,7 @@ fn install_panic_hook() {
                 .map(|l| format!(" (at {}:{})", l.file(), l.line()))
                 .unwrap_or_default();
             let text = format!("{}{location}", panic_text(info.payload()));
-            let _ = CAUGHT_PANIC.try_with(|c| c.replace(Some(text)));
+            let _ = FMI_CALLS.try_with(|c| c.caught_panic.replace(Some(text)));
         }));
     });
 }
@@ -90,20 +99,32 @@ fn catch_panic<R>(f: impl FnOnce() -> R + UnwindSafe) -> Result<R, String> {
     if !std::thread::panicking() {
         install_panic_hook();
     }
-    let outermost = INSIDE_FMI_CALL.try_with(Cell::get).unwrap_or(0) == 0;
-    if outermost {
-        let _ = CAUGHT_PANIC.try_with(|c| c.take());
-    }
-    let _ = INSIDE_FMI_CALL.try_with(|n| n.set(n.get() + 1));
-    let result = catch_unwind(f);
-    let _ = INSIDE_FMI_CALL.try_with(|n| n.set(n.get().saturating_sub(1)));
-    result.map_err(|payload| {
-        CAUGHT_PANIC
-            .try_with(|c| c.take())
-            .ok()
-            .flatten()
-            .unwrap_or_else(|| panic_text(&*payload))
-    })
+    // One thread-local access per call (the hook reads the depth only when a panic happens).
+    let mut f = Some(f);
+    let inside = FMI_CALLS.try_with(|calls| {
+        let depth = calls.depth.get();
+        if depth == 0 {
+            calls.caught_panic.take();
+        }
+        calls.depth.set(depth + 1);
+        let result = catch_unwind(AssertUnwindSafe(|| f.take().map(|f| f())));
+        calls.depth.set(depth);
+        result.map_err(|payload| {
+            calls
+                .caught_panic
+                .take()
+                .unwrap_or_else(|| panic_text(&*payload))
+        })
+    });
+    let result = match inside {
+        Ok(result) => result,
+        // The thread's locals are gone (a call from another thread-local's destructor): the
+        // panic is still caught, its message kept, but the hook, finding no depth, hands it to
+        // the hook before it (which may print it) and its location is not recorded.
+        Err(_) => catch_unwind(AssertUnwindSafe(|| f.take().map(|f| f())))
+            .map_err(|payload| panic_text(&*payload)),
+    };
+    result.map(|r| r.expect("the FMI call's body runs exactly once"))
 }
 
 /// Runs `body` on the instance behind `c` after the null and call-sequence checks.
@@ -151,7 +172,7 @@ unsafe fn guarded<M: Model>(
         inst.log(fmi2Error, "logStatusError", &e);
         return fmi2Error;
     }
-    if inst.category_enabled("logCalls") {
+    if inst.category_at_enabled(super::LOG_CALLS) {
         inst.log(fmi2OK, "logCalls", function);
     }
     match catch_panic(AssertUnwindSafe(|| body(&mut *inst))) {

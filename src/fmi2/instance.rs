@@ -6,7 +6,9 @@ use std::ffi::{CStr, CString};
 use serde::{Deserialize, Serialize};
 
 use super::abi::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2FMUstate, fmi2Status};
-use super::{interface_hash, variables, DEFAULT_TOLERANCE, LOG_CATEGORIES};
+use super::{
+    category_index, interface_hash, variables, DEFAULT_TOLERANCE, LOG_CATEGORIES, LOG_SOLVER,
+};
 use crate::model::{
     fmt_num, jacobian_fd, real_inputs, real_outputs, solver, Causality, Initial, Jacobian, Model,
     Variability, Variable, VariableType,
@@ -284,11 +286,16 @@ impl<M: Model> Instance<M> {
     }
 
     /// Whether messages of `category` are currently sent.
+    #[inline]
     pub fn category_enabled(&self, category: &str) -> bool {
-        LOG_CATEGORIES
-            .iter()
-            .position(|(c, _)| *c == category)
-            .is_some_and(|i| self.categories[i])
+        category_index(category).is_some_and(|i| self.categories[i])
+    }
+
+    /// Whether the category at `index` of [`LOG_CATEGORIES`] is sent (for calls made at every
+    /// step: `category_index` of a literal is evaluated at compile time).
+    #[inline]
+    pub fn category_at_enabled(&self, index: usize) -> bool {
+        self.categories[index]
     }
 
     /// `fmi2SetDebugLogging`.
@@ -425,6 +432,7 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    #[inline]
     fn variable(&self, function: &str, vr: u32) -> Result<&Variable, String> {
         self.vars.get(vr as usize).ok_or_else(|| {
             format!(
@@ -434,6 +442,7 @@ impl<M: Model> Instance<M> {
         })
     }
 
+    #[inline]
     fn expect_kind(
         &self,
         function: &str,
@@ -505,6 +514,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// Whether variable `v` may be set in the current state; the error says why not.
+    #[inline]
     fn check_settable(&self, function: &str, v: &Variable) -> Result<(), String> {
         use Mode::*;
         let mode = self.data.mode;
@@ -559,6 +569,7 @@ impl<M: Model> Instance<M> {
     /// The value to store for a new value of `v`: inputs outside their range are clamped to it
     /// (`Some(original)` is returned beside the clamped value), everything else outside its
     /// range, and anything not finite, is refused.
+    #[inline]
     fn admit(
         &self,
         function: &str,
@@ -578,6 +589,7 @@ impl<M: Model> Instance<M> {
 
     /// Records that input `vr` was (or was not) clamped; returns the status of the set call and
     /// warns once per excursion out of range.
+    #[inline]
     fn note_clamp(
         &mut self,
         function: &str,
@@ -614,14 +626,15 @@ impl<M: Model> Instance<M> {
     /// `fmi2SetReal`: all values are checked first; on a refusal nothing is changed. Inputs
     /// outside their range are clamped to it (`fmi2Warning`).
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Outcome {
-        let mut admitted = Vec::with_capacity(vrs.len());
         for (&vr, &value) in vrs.iter().zip(values) {
             let v = self.expect_kind("fmi2SetReal", vr, VariableType::Real)?;
             self.check_settable("fmi2SetReal", v)?;
-            admitted.push(self.admit("fmi2SetReal", v, value)?);
+            self.admit("fmi2SetReal", v, value)?;
         }
+        // All admitted: `admit` again gives the same (it only reads), without a list to keep.
         let mut status = fmi2Status::fmi2OK;
-        for (&vr, (value, original)) in vrs.iter().zip(admitted) {
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let (value, original) = self.admit("fmi2SetReal", &self.vars[vr as usize], value)?;
             status = status.max(self.note_clamp("fmi2SetReal", vr, value, original));
             if self.is_tolerance(vr) {
                 self.data.tolerance = value;
@@ -876,7 +889,7 @@ impl<M: Model> Instance<M> {
                 self.totals.jacobian_evals += report.jacobian_evals as u64;
                 self.totals.lu_factorizations += report.lu_factorizations as u64;
                 self.invalidate();
-                if self.category_enabled("logSolver") {
+                if self.category_at_enabled(LOG_SOLVER) {
                     self.log(
                         fmi2Status::fmi2OK,
                         "logSolver",

@@ -27,6 +27,31 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ),
 ];
 
+/// Index of log category `name` in [`LOG_CATEGORIES`] (a `const fn`, so that the check of a
+/// literal category costs one load).
+pub const fn category_index(name: &str) -> Option<usize> {
+    let mut i = 0;
+    while i < LOG_CATEGORIES.len() {
+        let (a, b) = (LOG_CATEGORIES[i].0.as_bytes(), name.as_bytes());
+        if a.len() == b.len() {
+            let mut k = 0;
+            while k < a.len() && a[k] == b[k] {
+                k += 1;
+            }
+            if k == a.len() {
+                return Some(i);
+            }
+        }
+        i += 1;
+    }
+    None
+}
+
+/// Index of `logCalls` in [`LOG_CATEGORIES`].
+pub const LOG_CALLS: usize = category_index("logCalls").unwrap();
+/// Index of `logSolver` in [`LOG_CATEGORIES`].
+pub const LOG_SOLVER: usize = category_index("logSolver").unwrap();
+
 /// Name of the relative-tolerance parameter of the internal co-simulation integrator.
 pub const TOLERANCE_NAME: &str = "solver.relativeTolerance";
 /// Default relative tolerance of the internal integrator.

@@ -316,9 +316,10 @@ pub trait Model:
         false
     }
 
-    /// The rows of [`Model::jacobian`] that belong to the state derivatives, which is all the
-    /// integrator reads (once per internal step); the output rows of `jac` may be left as they
-    /// were. A model whose output rows cost much overrides this; by default the whole Jacobian.
+    /// The rows of [`Model::jacobian`] that belong to the state derivatives, over all their
+    /// columns (states and inputs: with driven inputs the integrator reads `df/du`), which is
+    /// all the integrator reads (once per internal step); the output rows of `jac` may be left
+    /// as they were. A model whose output rows cost much overrides this; by default the whole Jacobian.
     fn state_jacobian(&self, time: f64, jac: &mut Jacobian) -> bool {
         self.jacobian(time, jac)
     }

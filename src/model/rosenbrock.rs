@@ -1,25 +1,32 @@
 //! The fast path of co-simulation stepping for small models with an analytic Jacobian: RODAS4,
 //! an L-stable, stiffly accurate Rosenbrock method of order 4 with an embedded order-3 error
-//! estimate (Hairer and Wanner, "Solving Ordinary Differential Equations II", 2nd ed., section
-//! IV.7, Table 7.2), as implemented on stack-allocated fixed-size vectors by the `numeris` crate.
+//! estimate, on stack-allocated nalgebra vectors and matrices sized by the model's state count.
 //!
-//! One internal step costs 6 derivative evaluations, one Jacobian evaluation and one LU
-//! factorization of an `S x S` matrix, nothing on the heap. What this module adds around it:
-//! - **per-state absolute tolerances**: numeris takes one absolute tolerance, so the method runs
-//!   on the states divided by their nominal values; `rtol` on those is `rtol * |x| + rtol * nominal`
-//!   on the states themselves, the rule of the diffsol path;
-//! - **inputs that follow polynomials** (`fmi2SetRealInputDerivatives`) make the derivatives
-//!   depend on time, and a Rosenbrock method needs `df/dt` then; time is appended as a state
-//!   (`dtau/dt = 1`), whose Jacobian column is `df/du du/dt` from the model's input columns;
-//! - the model is evaluated in place (no copy); on failure its states and inputs are put back.
+//! The scheme is the one of E. Hairer and G. Wanner, "Solving Ordinary Differential Equations
+//! II", 2nd ed., Springer 1996, section IV.7 (Table 7.2 and the code `rodas.f` that goes with
+//! it), in their transformed variables: with `W = I/(h gamma) - J`, stage `i` solves
 //!
-//! Models whose derivatives depend on time explicitly (not through inputs) have no exact
-//! `df/dt` here and use the diffsol path (see [`super::Model::jacobian`]).
+//! ```text
+//! W k_i = f(t + alpha_i h, x + sum_j a_ij k_j) + sum_j (c_ij / h) k_j + h d_i df/dt
+//! ```
+//!
+//! and, the method being stiffly accurate, `x_new = x + sum_j a_6j k_j + k_6` with the error
+//! estimate `k_6`. One accepted step costs 6 derivative evaluations, one Jacobian and one LU
+//! factorization; a rejected one 5 evaluations and one LU (the derivatives and Jacobian at the
+//! step's start are kept). The step size follows Hairer and Wanner's controller with
+//! Gustafsson's predictive correction (their section IV.8), `err^(1/4)` taken as two square
+//! roots. Errors are measured in the RMS norm of `k_6 / (atol_i + rtol max(|x_i|, |x_new_i|))`
+//! with `atol_i = rtol * nominal_i`, the rule of the diffsol path.
+//!
+//! Inputs that follow polynomials (`fmi2SetRealInputDerivatives`) make the derivatives depend on
+//! time: the stages see the inputs at their own times, and `df/dt = df/du du/dt` comes from the
+//! model's input columns of the Jacobian (zero where an input is clamped to its range).
+//!
+//! The model is evaluated in place (no copy, nothing on the heap); on failure its states and
+//! inputs are put back. Models whose derivatives depend on time explicitly (not through inputs)
+//! have no exact `df/dt` here and use the diffsol path (see [`super::Model::jacobian`]).
 
-use std::cell::RefCell;
-
-use numeris::ode::{AdaptiveSettings, OdeError, Rosenbrock, RODAS4};
-use numeris::{Matrix, Vector};
+use nalgebra::SMatrix;
 
 use super::solver::{
     clamp_to_range, set_driven_inputs, InputPolynomial, StepReport, MAX_INTERNAL_STEPS,
@@ -29,8 +36,55 @@ use super::{Jacobian, Model};
 /// Largest state count the fast path takes (larger models use diffsol).
 pub const MAX_STATES: usize = 12;
 
-/// Derivative evaluations per internal step of RODAS4 (its stages).
+/// Derivative evaluations per accepted internal step of RODAS4 (its stages).
 pub const STAGES: usize = 6;
+
+/// Diagonal `gamma` of RODAS4.
+const GAMMA: f64 = 0.25;
+/// Stage times `alpha_i` (stages 2 to 4; stages 5 and 6 are at `t + h`).
+const C2: f64 = 0.386;
+const C3: f64 = 0.21;
+const C4: f64 = 0.63;
+/// Row sums `d_i = sum_j gamma_ij` (stages 1 to 4; zero for stages 5 and 6).
+const D1: f64 = 0.25;
+const D2: f64 = -0.1043;
+const D3: f64 = 0.1035;
+const D4: f64 = -0.362_000_000_000_002_3e-1;
+/// Stage arguments `a_ij` in the transformed variables.
+const A21: f64 = 1.544;
+const A31: f64 = 0.946_678_528_081_582_6;
+const A32: f64 = 0.255_701_169_898_328_4;
+const A41: f64 = 0.331_482_518_706_852_1e1;
+const A42: f64 = 0.289_612_401_597_220_1e1;
+const A43: f64 = 0.998_641_913_997_781_7;
+const A51: f64 = 0.122_122_450_922_664_1e1;
+const A52: f64 = 0.601_913_448_128_862_9e1;
+const A53: f64 = 0.125_370_833_293_208_7e2;
+const A54: f64 = -0.687_886_036_105_895;
+/// Stage couplings `c_ij` in the transformed variables.
+const C21: f64 = -5.6688;
+const C31: f64 = -0.243_009_335_683_387_5e1;
+const C32: f64 = -0.206_359_915_709_191_5;
+const C41: f64 = -0.107_352_905_815_137_5;
+const C42: f64 = -0.959_456_225_102_335_5e1;
+const C43: f64 = -0.204_702_861_480_961_6e2;
+const C51: f64 = 0.749_644_331_396_764_7e1;
+const C52: f64 = -0.102_468_043_146_435_2e2;
+const C53: f64 = -0.339_999_035_281_990_5e2;
+const C54: f64 = 0.117_089_089_320_616e2;
+const C61: f64 = 0.808_324_679_592_152_2e1;
+const C62: f64 = -0.798_113_298_806_489_3e1;
+const C63: f64 = -0.315_215_943_287_437_1e2;
+const C64: f64 = 0.163_193_054_312_313_6e2;
+const C65: f64 = -0.605_881_823_883_405_4e1;
+
+/// Step-size controller: safety factor and the bounds of `h_new / h`.
+const SAFETY: f64 = 0.9;
+const MAX_GROWTH: f64 = 6.0;
+const MAX_SHRINK: f64 = 0.2;
+/// Rejections in a row (error test, singular iteration matrix or non-finite stages) after which
+/// the step fails.
+const MAX_REJECTIONS_IN_A_ROW: usize = 50;
 
 /// Scratch of the fast path, kept by the caller between calls so that no call allocates: the
 /// model's Jacobian and the value references of its Real inputs (the Jacobian's input columns).
@@ -61,8 +115,7 @@ impl Workspace {
 /// Integrates the model from `t0` to `t1` with RODAS4 at local relative tolerance `rtol`
 /// (absolute `rtol * nominal` per state), the `inputs` following their polynomials (clamped to
 /// their ranges) and the other inputs held. `first_step` is the first internal step to try
-/// (0: numeris's starting-step heuristic); the report's `last_step` is the step the controller
-/// proposes next.
+/// (0: 1 % of the interval); the report's `last_step` is the step the controller proposes next.
 ///
 /// Returns `None`, with the model untouched, when the fast path does not apply: more than
 /// [`MAX_STATES`] states, or no analytic Jacobian. On error the model is untouched too.
@@ -75,25 +128,44 @@ pub fn integrate<M: Model>(
     inputs: &[InputPolynomial],
     ws: &mut Workspace,
 ) -> Option<Result<StepReport, String>> {
-    let driven = !inputs.is_empty();
     macro_rules! sized {
-        ($($n:literal => $s:literal),*) => {
-            match (M::N_STATES, driven) {
-                $(
-                    ($n, false) => run::<M, $n, $n>(model, t0, t1, rtol, first_step, inputs, ws),
-                    ($n, true) => run::<M, $n, $s>(model, t0, t1, rtol, first_step, inputs, ws),
-                )*
+        ($($n:literal),*) => {
+            match M::N_STATES {
+                $($n => run::<M, $n>(model, t0, t1, rtol, first_step, inputs, ws),)*
                 _ => None,
             }
         };
     }
-    // S = N with held inputs, N + 1 (the states and time) with driven ones.
-    sized!(1 => 2, 2 => 3, 3 => 4, 4 => 5, 5 => 6, 6 => 7, 7 => 8, 8 => 9, 9 => 10, 10 => 11,
-           11 => 12, 12 => 13)
+    sized!(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12)
 }
 
-/// RODAS4 on `S` unknowns: the `N` scaled states, and with `S = N + 1` the time since `t0`.
-fn run<M: Model, const N: usize, const S: usize>(
+type Vector<const N: usize> = SMatrix<f64, N, 1>;
+
+/// The model seen as `dx/dt = f(t, x)`, with the driven inputs set at every evaluation.
+struct System<'a, M: Model> {
+    model: &'a mut M,
+    t0: f64,
+    inputs: &'a [InputPolynomial],
+    f_evals: usize,
+}
+
+impl<M: Model> System<'_, M> {
+    /// Puts the state `x` and the inputs at time `t` into the model.
+    fn set<const N: usize>(&mut self, t: f64, x: &Vector<N>) {
+        set_driven_inputs(self.model, self.inputs, t - self.t0);
+        self.model.set_states(x.as_slice());
+    }
+
+    fn derivatives<const N: usize>(&mut self, t: f64, x: &Vector<N>) -> Vector<N> {
+        self.set(t, x);
+        let mut dx = Vector::<N>::zeros();
+        self.model.derivatives(t, dx.as_mut_slice());
+        self.f_evals += 1;
+        dx
+    }
+}
+
+fn run<M: Model, const N: usize>(
     model: &mut M,
     t0: f64,
     t1: f64,
@@ -102,154 +174,339 @@ fn run<M: Model, const N: usize, const S: usize>(
     inputs: &[InputPolynomial],
     ws: &mut Workspace,
 ) -> Option<Result<StepReport, String>> {
-    let n = N;
-    let with_time = S > N;
-    debug_assert!(N == M::N_STATES && (S == N || S == N + 1));
-    let nominal: [f64; S] = std::array::from_fn(|i| {
-        if i < n {
-            M::VARIABLES[M::STATE_VRS[i] as usize].nominal_or_one()
-        } else {
-            1.0
-        }
-    });
-    let inverse: [f64; S] = nominal.map(|v| 1.0 / v);
-    let mut x0 = [0.0; S];
-    model.get_states(&mut x0[..n]);
-    let drive = |m: &mut M, tau: f64| set_driven_inputs(m, inputs, tau - t0);
+    debug_assert_eq!(N, M::N_STATES);
     if ws.analytic.is_none() {
         ws.analytic = Some(model.state_jacobian(t0, &mut ws.jacobian));
     }
     if ws.analytic != Some(true) {
         return None;
     }
-    drive(model, t0);
-    // Columns of the driven inputs in the Jacobian.
     let mut driven = std::mem::take(&mut ws.driven);
     driven.clear();
     for (k, p) in inputs.iter().enumerate() {
         if let Some(col) = ws.inputs.iter().position(|&vr| vr == p.vr) {
-            driven.push((k, n + col));
+            driven.push((k, N + col));
         }
     }
+    let atol =
+        Vector::<N>::from_fn(|i, _| rtol * M::VARIABLES[M::STATE_VRS[i] as usize].nominal_or_one());
+    let mut x = Vector::<N>::zeros();
+    model.get_states(x.as_mut_slice());
+    let x_start = x;
+    let mut sys = System {
+        model,
+        t0,
+        inputs,
+        f_evals: 0,
+    };
+    let result = steps(&mut sys, &mut x, t1, rtol, &atol, first_step, ws, &driven);
+    ws.driven = driven;
+    let model = sys.model;
+    match result {
+        Ok(mut report) => {
+            model.set_states(x.as_slice());
+            set_driven_inputs(model, inputs, t1 - t0);
+            report.f_evals = sys.f_evals;
+            Some(Ok(report))
+        }
+        Err(reason) => {
+            model.set_states(x_start.as_slice());
+            for p in inputs {
+                model.set_real(p.vr, p.value);
+            }
+            Some(Err(reason))
+        }
+    }
+}
 
-    // y = (x / nominal, tau - t0): the model's time is t0 + y[n] in both closures, so the
-    // system is autonomous and the Jacobian's last column is df/dtau. Without driven inputs
-    // (S = N) the derivatives do not depend on time and tau is numeris's t.
-    let y0 = Vector::<f64, S>::from_array(std::array::from_fn(|i| x0[i] * inverse[i]));
-    let cell = RefCell::new((model, ws));
-    let jacobian_evals = std::cell::Cell::new(0usize);
-    let states_at = |t: f64, y: &Vector<f64, S>| -> ([f64; S], f64) {
-        let tau = if with_time { t0 + y[n] } else { t };
-        (std::array::from_fn(|i| y[i] * nominal[i]), tau)
+/// The step loop from `sys.t0` to `t1`; `x` holds the states reached.
+#[allow(clippy::too_many_arguments)]
+fn steps<M: Model, const N: usize>(
+    sys: &mut System<M>,
+    x: &mut Vector<N>,
+    t1: f64,
+    rtol: f64,
+    atol: &Vector<N>,
+    first_step: f64,
+    ws: &mut Workspace,
+    driven: &[(usize, usize)],
+) -> Result<StepReport, String> {
+    let t0 = sys.t0;
+    let span = t1 - t0;
+    let mut report = StepReport::default();
+    let mut t = t0;
+    let mut h = if first_step > 0.0 && first_step.is_finite() {
+        first_step
+    } else {
+        1e-2 * span
     };
-    let f = |t: f64, y: &Vector<f64, S>| -> Vector<f64, S> {
-        let (x, tau) = states_at(t, y);
-        let mut guard = cell.borrow_mut();
-        let m = &mut *guard.0;
-        drive(m, tau);
-        m.set_states(&x[..n]);
-        let mut dx = [0.0; S];
-        m.derivatives(tau, &mut dx[..n]);
-        Vector::from_array(std::array::from_fn(|i| {
-            if i < n {
-                dx[i] * inverse[i]
+    // State of the controller: whether the last attempt was rejected, the last accepted step and
+    // its error (Gustafsson), rejections in a row.
+    let (mut rejected_last, mut h_accepted, mut err_accepted) = (false, 0.0, 0.0);
+    let mut in_a_row = 0;
+    // Whether the last attempt failed on a singular matrix or non-finite stages.
+    let mut not_finite = false;
+    let mut start: Option<(Vector<N>, SMatrix<f64, N, N>, Vector<N>)> = None;
+    loop {
+        if report.steps + report.rejected >= MAX_INTERNAL_STEPS {
+            return Err(format!(
+                "the integrator failed between t = {t0} and t = {t1}: more than \
+                 {MAX_INTERNAL_STEPS} internal steps were needed"
+            ));
+        }
+        // Derivatives, Jacobian and df/dt at the step's start (kept through rejections).
+        let (f0, jac, dfdt) = match start {
+            Some(s) => s,
+            None => {
+                let f0 = sys.derivatives(t, x);
+                sys.model.state_jacobian(t, &mut ws.jacobian);
+                report.jacobian_evals += 1;
+                // Row-major, `cols` wide: the state block is the first N columns of the first
+                // N rows.
+                let (entries, cols) = (&ws.jacobian.data[..N * ws.jacobian.cols], ws.jacobian.cols);
+                let jac = SMatrix::<f64, N, N>::from_fn(|r, c| entries[r * cols + c]);
+                let mut dfdt = Vector::<N>::zeros();
+                for &(k, col) in driven {
+                    let p = &sys.inputs[k];
+                    let u = p.at(t - t0);
+                    if clamp_to_range::<M>(p.vr, u) == u {
+                        let rate = p.rate_at(t - t0);
+                        for r in 0..N {
+                            dfdt[r] += entries[r * cols + col] * rate;
+                        }
+                    }
+                }
+                *start.insert((f0, jac, dfdt))
+            }
+        };
+        if h <= 4.0 * f64::EPSILON * t.abs().max(span) {
+            let why = if not_finite {
+                "the derivatives are not finite just after it"
             } else {
-                1.0
+                "the derivatives change too fast"
+            };
+            return Err(format!(
+                "the integrator failed at t = {t}: the step size fell to {h:e} s, below the \
+                 resolution of time there ({why})"
+            ));
+        }
+        let last = t + 1.0001 * h >= t1;
+        if last {
+            h = t1 - t;
+        }
+        let attempt = attempt(sys, t, x, h, &f0, &jac, &dfdt, rtol, atol);
+        report.lu_factorizations += 1;
+        not_finite = attempt.is_none();
+        let Some((x_new, err)) = attempt else {
+            // Singular iteration matrix or non-finite stages: retry with a much smaller step.
+            report.rejected += 1;
+            in_a_row += 1;
+            if in_a_row > MAX_REJECTIONS_IN_A_ROW {
+                return Err(format!(
+                    "the integrator failed at t = {t}: the stages stayed singular or non-finite \
+                     down to a step of {h:e} s (the derivatives are not finite near the states \
+                     reached)"
+                ));
             }
-        }))
-    };
-    let jac = |t: f64, y: &Vector<f64, S>| -> Matrix<f64, S, S> {
-        let (x, tau) = states_at(t, y);
-        let mut guard = cell.borrow_mut();
-        let (m, ws) = &mut *guard;
-        drive(m, tau);
-        m.set_states(&x[..n]);
-        m.state_jacobian(tau, &mut ws.jacobian);
-        jacobian_evals.set(jacobian_evals.get() + 1);
-        let mut out = Matrix::<f64, S, S>::zeros();
-        for r in 0..n {
-            for c in 0..n {
-                out[(r, c)] = ws.jacobian.get(r, c) * nominal[c] * inverse[r];
+            rejected_last = true;
+            h *= MAX_SHRINK;
+            continue;
+        };
+        let quarter = err.sqrt().sqrt();
+        let mut h_new = h / (quarter / SAFETY).clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK);
+        if err <= 1.0 {
+            if rejected_last {
+                h_new = h_new.min(h);
             }
-            if !with_time {
-                continue;
+            if report.steps == 0 {
+                // The first step takes the kick of the inputs set at the communication point;
+                // the next interval's first step will take a like one, so its size follows this
+                // step's error rather than the smooth steps' after it.
+                report.last_step = h_new;
             }
-            let mut dfdt = 0.0;
-            for &(k, col) in &driven {
-                let p = &inputs[k];
-                let u = p.at(tau - t0);
-                if clamp_to_range::<M>(p.vr, u) == u {
-                    dfdt += ws.jacobian.get(r, col) * p.rate_at(tau - t0);
+            if report.steps > 0 {
+                let predicted =
+                    (h_accepted / h) * (err * err / err_accepted).sqrt().sqrt() / SAFETY;
+                h_new = h_new.min(h / predicted.clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK));
+            }
+            h_accepted = h;
+            err_accepted = err.max(1e-2);
+            rejected_last = false;
+            in_a_row = 0;
+            report.steps += 1;
+            *x = x_new;
+            start = None;
+            if last {
+                return Ok(report);
+            }
+            t += h;
+            h = h_new;
+        } else {
+            report.rejected += 1;
+            in_a_row += 1;
+            if in_a_row > MAX_REJECTIONS_IN_A_ROW {
+                return Err(format!(
+                    "the integrator failed at t = {t}: the step size kept being rejected down to \
+                     {h:e} s (the derivatives change too fast)"
+                ));
+            }
+            rejected_last = true;
+            h = h_new;
+        }
+    }
+}
+
+/// One RODAS4 step of size `h` from `(t, x)`: the new states and the error's norm, or `None`
+/// when the iteration matrix is singular or a stage is not finite (which carries into the new
+/// states and the error).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn attempt<M: Model, const N: usize>(
+    sys: &mut System<M>,
+    t: f64,
+    x: &Vector<N>,
+    h: f64,
+    f0: &Vector<N>,
+    jac: &SMatrix<f64, N, N>,
+    dfdt: &Vector<N>,
+    rtol: f64,
+    atol: &Vector<N>,
+) -> Option<(Vector<N>, f64)> {
+    let mut w = -*jac;
+    let diagonal = 1.0 / (h * GAMMA);
+    for i in 0..N {
+        w[(i, i)] += diagonal;
+    }
+    let lu = SmallLu::new(&w)?;
+    let solve = |b: Vector<N>| lu.solve(b);
+    let inv_h = 1.0 / h;
+    let k1 = solve(f0 + dfdt * (h * D1));
+    let f = sys.derivatives(t + C2 * h, &(x + k1 * A21));
+    let k2 = solve(f + k1 * (C21 * inv_h) + dfdt * (h * D2));
+    let f = sys.derivatives(t + C3 * h, &(x + k1 * A31 + k2 * A32));
+    let k3 = solve(f + (k1 * C31 + k2 * C32) * inv_h + dfdt * (h * D3));
+    let f = sys.derivatives(t + C4 * h, &(x + k1 * A41 + k2 * A42 + k3 * A43));
+    let k4 = solve(f + (k1 * C41 + k2 * C42 + k3 * C43) * inv_h + dfdt * (h * D4));
+    let x5 = x + k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54;
+    let f = sys.derivatives(t + h, &x5);
+    let k5 = solve(f + (k1 * C51 + k2 * C52 + k3 * C53 + k4 * C54) * inv_h);
+    let x6 = x5 + k5;
+    let f = sys.derivatives(t + h, &x6);
+    let k6 = solve(f + (k1 * C61 + k2 * C62 + k3 * C63 + k4 * C64 + k5 * C65) * inv_h);
+    let x_new = x6 + k6;
+    let mut sum = 0.0;
+    for i in 0..N {
+        let scale = atol[i] + rtol * x[i].abs().max(x_new[i].abs());
+        sum += (k6[i] / scale).powi(2);
+    }
+    let err = (sum / N as f64).sqrt();
+    (err.is_finite() && x_new.iter().all(|v| v.is_finite())).then_some((x_new, err))
+}
+
+/// LU factors (partial pivoting) of a small matrix, with the pivots' reciprocals kept so that
+/// the six solves of a step have no division in their dependency chains. Written out rather
+/// than nalgebra's `LU` because that took about 800 instructions to factor and invert a 4 x 4
+/// matrix (callgrind, the cylinder's bench motion), a fifth of the step; this is about 100.
+struct SmallLu<const N: usize> {
+    /// Row-major: L below the diagonal (unit diagonal implied), U on and above it.
+    factors: [[f64; N]; N],
+    /// Row `i` of the factors is row `rows[i]` of the matrix.
+    rows: [usize; N],
+    inverse_pivots: [f64; N],
+}
+
+impl<const N: usize> SmallLu<N> {
+    /// The factors of `a`, or `None` when a pivot is zero or not finite (singular matrix).
+    #[inline]
+    fn new(a: &SMatrix<f64, N, N>) -> Option<Self> {
+        let mut factors: [[f64; N]; N] =
+            std::array::from_fn(|r| std::array::from_fn(|c| a[(r, c)]));
+        let mut rows: [usize; N] = std::array::from_fn(|i| i);
+        let mut inverse_pivots = [0.0; N];
+        for k in 0..N {
+            let mut p = k;
+            for i in k + 1..N {
+                if factors[i][k].abs() > factors[p][k].abs() {
+                    p = i;
                 }
             }
-            out[(r, n)] = dfdt * inverse[r];
+            factors.swap(k, p);
+            rows.swap(k, p);
+            let pivot = factors[k][k];
+            if pivot == 0.0 || !pivot.is_finite() {
+                return None;
+            }
+            let inverse = 1.0 / pivot;
+            inverse_pivots[k] = inverse;
+            let (upper, lower) = factors.split_at_mut(k + 1);
+            let pivot_row = &upper[k];
+            for row in lower {
+                let l = row[k] * inverse;
+                row[k] = l;
+                for (a, &b) in row[k + 1..].iter_mut().zip(&pivot_row[k + 1..]) {
+                    *a -= l * b;
+                }
+            }
         }
-        out
-    };
-    // numeris's error norm is the RMS over all S unknowns; the time adds no error, so the
-    // tolerance is scaled to make the norm the RMS over the N states, as without time.
-    let rtol = rtol * (N as f64 / S as f64).sqrt();
-    let settings = AdaptiveSettings {
-        rel_tol: rtol,
-        abs_tol: rtol,
-        min_step: 0.0,
-        max_steps: MAX_INTERNAL_STEPS,
-        initial_step: (first_step > 0.0 && first_step.is_finite()).then_some(first_step),
-        ..AdaptiveSettings::default()
-    };
-    let result = RODAS4::integrate(t0, t1, &y0, f, jac, &settings);
-    let (model, ws) = cell.into_inner();
-    ws.driven = driven;
-    let solution = match result {
-        Ok(s) if (0..S).all(|i| s.y[i].is_finite()) => s,
-        Ok(s) => {
-            restore(model, &x0[..n], inputs);
-            return Some(Err(format!("the states became non-finite at t = {}", s.t)));
-        }
-        Err(e) => {
-            restore(model, &x0[..n], inputs);
-            return Some(Err(format!(
-                "the integrator failed between t = {t0} and t = {t1}: {}",
-                describe(&e)
-            )));
-        }
-    };
-    let x1: [f64; S] = std::array::from_fn(|i| solution.y[i] * nominal[i]);
-    model.set_states(&x1[..n]);
-    drive(model, t1);
-    let attempts = solution.accepted + solution.rejected;
-    Some(Ok(StepReport {
-        steps: solution.accepted,
-        rejected: solution.rejected,
-        last_step: solution.next_step.abs(),
-        f_evals: solution.evals,
-        jacobian_evals: jacobian_evals.get(),
-        lu_factorizations: attempts,
-    }))
-}
+        Some(Self {
+            factors,
+            rows,
+            inverse_pivots,
+        })
+    }
 
-/// Puts the states and driven inputs back as they were before the call.
-fn restore<M: Model>(model: &mut M, x0: &[f64], inputs: &[InputPolynomial]) {
-    model.set_states(x0);
-    for p in inputs {
-        model.set_real(p.vr, p.value);
+    /// The solution `x` of `a x = b`.
+    #[inline]
+    fn solve(&self, b: Vector<N>) -> Vector<N> {
+        let f = &self.factors;
+        let mut y: [f64; N] = std::array::from_fn(|i| b[self.rows[i]]);
+        for i in 1..N {
+            for j in 0..i {
+                y[i] -= f[i][j] * y[j];
+            }
+        }
+        for i in (0..N).rev() {
+            for j in i + 1..N {
+                y[i] -= f[i][j] * y[j];
+            }
+            y[i] *= self.inverse_pivots[i];
+        }
+        Vector::from(y)
     }
 }
 
-fn describe(e: &OdeError) -> String {
-    match e {
-        OdeError::MaxStepsExceeded => {
-            format!("more than {MAX_INTERNAL_STEPS} internal steps were needed")
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A solve against nalgebra's LU on matrices that need pivoting, and singular ones refused.
+    #[test]
+    fn small_lu_solves_as_nalgebra_does() {
+        // A zero leading entry (pivoting needed), rows of very different scale (the cylinder's
+        // pressures against its spool), and a well-conditioned random-looking matrix.
+        let cases = [
+            SMatrix::<f64, 3, 3>::new(0.0, 2.0, 1.0, 1.0, 1.0, 0.0, 3.0, 0.0, 1.0),
+            SMatrix::<f64, 3, 3>::new(1e10, -3e9, 2e4, 1e-3, 2.0, -1.0, 0.5, 1e-4, 4e3),
+            SMatrix::<f64, 3, 3>::new(0.3, -1.7, 2.2, 4.1, 0.9, -0.6, -2.5, 1.3, 0.8),
+        ];
+        let b = Vector::<3>::new(1.0, -2.0, 0.5);
+        for a in cases {
+            let ours = SmallLu::new(&a).expect("regular").solve(b);
+            let theirs = a.lu().solve(&b).expect("regular");
+            // Backward error (the scale-fair residual of a solve).
+            let residual = (a * ours - b).norm() / (a.norm() * ours.norm() + b.norm());
+            assert!(residual < 1e-15, "{a}: residual {residual:e}");
+            for i in 0..3 {
+                let scale = theirs[i].abs().max(1e-300);
+                assert!(
+                    (ours[i] - theirs[i]).abs() <= 1e-10 * scale,
+                    "{a}: {ours} vs {theirs}"
+                );
+            }
         }
-        OdeError::StepNotFinite => {
-            "the error estimate was not finite (the derivatives are not finite near the states \
-             reached)"
-                .into()
-        }
-        OdeError::SingularJacobian => "the iteration matrix I/(h gamma) - J is singular".into(),
-        OdeError::TooManyRejections => {
-            "the step size kept being rejected (the derivatives change too fast)".into()
-        }
-        other => format!("{other:?}"),
+        let singular = SMatrix::<f64, 2, 2>::new(1.0, 2.0, 2.0, 4.0);
+        assert!(SmallLu::new(&singular).is_none());
+        let not_finite = SMatrix::<f64, 2, 2>::new(f64::NAN, 0.0, 0.0, 1.0);
+        assert!(SmallLu::new(&not_finite).is_none());
     }
 }

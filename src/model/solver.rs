@@ -3,8 +3,9 @@
 //! Two paths, chosen by [`Model::INTEGRATOR`]:
 //! - [`Method::Rodas4`] (the default): the fast path of [`super::rosenbrock`], RODAS4 on
 //!   fixed-size stack vectors with the model's analytic Jacobian, for models of up to
-//!   [`super::rosenbrock::MAX_STATES`] states. Its last proposed step size is carried to the next
-//!   communication step (it is part of the FMU state, so save/restore stays bit for bit).
+//!   [`super::rosenbrock::MAX_STATES`] states. The step size its controller proposes after an
+//!   interval's first internal step is carried to the next communication step (it is part of
+//!   the FMU state, so save/restore stays bit for bit).
 //! - diffsol's L-stable schemes on nalgebra dense matrices with LU, started afresh at every
 //!   communication point, for larger models and models without a Jacobian (a RODAS4 model
 //!   without one falls back to [`Method::Esdirk34`]); their Jacobian-vector products come from
@@ -35,9 +36,10 @@ pub struct StepReport {
     pub steps: usize,
     /// Rejected internal steps (error test or Newton failures).
     pub rejected: usize,
-    /// A good first internal step for the next call [s]: the size of the last accepted internal
-    /// step (RODAS4: the step its controller proposed before the final step, which the
-    /// interval's end clips).
+    /// A good first internal step for the next call [s]: diffsol, the size of the last
+    /// accepted internal step; RODAS4, the step its controller proposed after the interval's
+    /// first step (which, like the next interval's first, takes the kick of the inputs set at
+    /// the communication point).
     pub last_step: f64,
     /// Evaluations of the model's derivatives.
     pub f_evals: usize,
@@ -54,7 +56,8 @@ pub const MAX_INTERNAL_STEPS: usize = 200_000;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Method {
     /// RODAS4 (Hairer and Wanner): 6 stages, order 4 with an embedded order-3 estimate,
-    /// L-stable, stiffly accurate; needs the model's analytic Jacobian (numeris, on the stack).
+    /// L-stable, stiffly accurate; needs the model's analytic Jacobian (on the stack, see
+    /// [`super::rosenbrock`]).
     Rodas4,
     /// ESDIRK34: 4 stages, order 3 with an embedded order-4 estimate, L-stable.
     Esdirk34,
@@ -68,7 +71,9 @@ impl Method {
     /// What the method is, for documentation.
     pub fn description(self) -> &'static str {
         match self {
-            Method::Rodas4 => "RODAS4, a Rosenbrock method of order 4, from the numeris crate",
+            Method::Rodas4 => {
+                "RODAS4, a Rosenbrock method of order 4 (Hairer and Wanner), on fixed-size matrices"
+            }
             Method::Esdirk34 => "ESDIRK34 of the diffsol crate",
             Method::TrBdf2 => "TR-BDF2 of the diffsol crate",
             Method::Bdf => "variable-order BDF of the diffsol crate",
@@ -79,8 +84,9 @@ impl Method {
     /// `rtol = tolerance * tolerance_factor()` every state at every communication point stays
     /// within `tolerance` times its range of a tight reference (`tests/global_error.rs`, PID
     /// analytic cases and the cylinder's valve-driven motion at H = 1e-4, 1e-3, 1e-2 s).
-    /// RODAS4's global error there stays within 3.7 x its local tolerance (measured worst: the
-    /// cylinder with input slopes at H = 1e-2 s and 1e-6), hence 0.2; diffsol's schemes end up to 25 times their
+    /// RODAS4's global error there reaches 11 x its local tolerance (measured worst: the
+    /// cylinder with input slopes at H = 1e-3 s and 1e-6, where the spool's slow mode gathers
+    /// the error of about ten steps), hence 0.05; diffsol's schemes end up to 25 times their
     /// local tolerance off on the PID's derivative kick and hundreds of times on the pneumatic
     /// motor, hence their blanket 1e-3 (which the pneumatic motor still exceeds at 1e-9, see
     /// `tests/global_error.rs`).
@@ -93,7 +99,7 @@ impl Method {
 }
 
 /// See [`Method::tolerance_factor`].
-const RODAS4_TOLERANCE_FACTOR: f64 = 0.2;
+const RODAS4_TOLERANCE_FACTOR: f64 = 0.05;
 
 /// Integrates the model's continuous states from `t0` to `t1` with the model's method
 /// ([`Model::INTEGRATOR`]), inputs held at their current values, to relative tolerance `rtol`

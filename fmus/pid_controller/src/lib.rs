@@ -325,6 +325,39 @@ impl PidController {
             saturated: v > hi || v < lo,
         }
     }
+
+    /// The Jacobian's rows (der(x_i), der(x_d), then with `outputs` y and y_unlimited) over
+    /// its columns x_i, x_d, u_s, u_m, u_ff.
+    fn jacobian_rows(&self, jac: &mut Jacobian, outputs: bool) {
+        let ev = self.eval();
+        let i = if self.with_i() { 1.0 } else { 0.0 };
+        let d = if self.with_d() { 1.0 } else { 0.0 };
+        let c_d = d * self.td / self.t_filter();
+        let ff = if self.with_feed_forward {
+            self.k_ff
+        } else {
+            0.0
+        };
+        let dv = [
+            self.k * i,
+            -self.k * c_d,
+            self.k * (self.wp + c_d * self.wd),
+            -self.k * (1.0 + c_d),
+            ff,
+        ];
+        let s = if ev.saturated { 0.0 } else { 1.0 };
+        let de = [0.0, 0.0, 1.0, -1.0, 0.0];
+        let dxd = [0.0, -1.0, self.wd, -1.0, 0.0];
+        for col in 0..5 {
+            let track = (s - 1.0) * dv[col] / (self.k * self.ni);
+            jac.set(0, col, i * (de[col] + track) / self.ti);
+            jac.set(1, col, d * dxd[col] / self.t_filter());
+            if outputs {
+                jac.set(2, col, s * dv[col]);
+                jac.set(3, col, dv[col]);
+            }
+        }
+    }
 }
 
 impl Model for PidController {
@@ -427,7 +460,13 @@ impl Model for PidController {
     fn derivatives(&self, _time: f64, dx: &mut [f64]) {
         let ev = self.eval();
         dx[0] = if self.with_i() {
-            ((self.u_s - self.u_m) + (ev.y - ev.v) / (self.k * self.ni)) / self.ti
+            // The windup term vanishes unless the output is limited (a division saved).
+            let windup = if ev.saturated {
+                (ev.y - ev.v) / (self.k * self.ni)
+            } else {
+                0.0
+            };
+            ((self.u_s - self.u_m) + windup) / self.ti
         } else {
             0.0
         };
@@ -438,6 +477,11 @@ impl Model for PidController {
         };
     }
 
+    fn state_jacobian(&self, _time: f64, jac: &mut Jacobian) -> bool {
+        self.jacobian_rows(jac, false);
+        true
+    }
+
     fn calculate(&mut self, _time: f64) {
         let ev = self.eval();
         self.y = ev.y;
@@ -445,33 +489,7 @@ impl Model for PidController {
     }
 
     fn jacobian(&self, _time: f64, jac: &mut Jacobian) -> bool {
-        // Rows: der(x_i), der(x_d), y, y_unlimited. Columns: x_i, x_d, u_s, u_m, u_ff.
-        let ev = self.eval();
-        let i = if self.with_i() { 1.0 } else { 0.0 };
-        let d = if self.with_d() { 1.0 } else { 0.0 };
-        let c_d = d * self.td / self.t_filter();
-        let ff = if self.with_feed_forward {
-            self.k_ff
-        } else {
-            0.0
-        };
-        let dv = [
-            self.k * i,
-            -self.k * c_d,
-            self.k * (self.wp + c_d * self.wd),
-            -self.k * (1.0 + c_d),
-            ff,
-        ];
-        let s = if ev.saturated { 0.0 } else { 1.0 };
-        let de = [0.0, 0.0, 1.0, -1.0, 0.0];
-        let dxd = [0.0, -1.0, self.wd, -1.0, 0.0];
-        for col in 0..5 {
-            let track = (s - 1.0) * dv[col] / (self.k * self.ni);
-            jac.set(0, col, i * (de[col] + track) / self.ti);
-            jac.set(1, col, d * dxd[col] / self.t_filter());
-            jac.set(2, col, s * dv[col]);
-            jac.set(3, col, dv[col]);
-        }
+        self.jacobian_rows(jac, true);
         true
     }
 }

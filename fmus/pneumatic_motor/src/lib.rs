@@ -28,7 +28,6 @@
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
-use exosim::model::solver::Method;
 use exosim::model::{real_outputs, Jacobian, Model, ModelInfo};
 use exosim::ModelInterface;
 use serde::{Deserialize, Serialize};
@@ -1196,13 +1195,9 @@ impl Model for PneumaticMotor {
         default_experiment: (0.0, 1.0, 1e-3),
     };
 
-    /// ESDIRK34 (`cargo bench --bench cs_step -- pneumatic`, valves modulating and the body
-    /// moving the shaft): 18.0 internal steps and 34.9 us per 1 ms step, against 47.6 steps and
-    /// 32.1 us for BDF and 70 steps and 66 us for TR-BDF2. BDF's 8 % is kept for when its accuracy
-    /// on this model has been measured; the fmpy cross-check passes with ESDIRK34. The RODAS4
-    /// fast path takes 4.8 steps and under a third of the time, but ends up to 5 x the tolerance
-    /// off a tight reference at 1e-6 where ESDIRK34 ends at most 1.04 x (`tests/global_error.rs`).
-    const INTEGRATOR: Method = Method::Esdirk34;
+    // The default RODAS4: within the tolerance of a tight reference at 1e-6 and 1e-9
+    // (`tests/global_error.rs`, worst 0.40 x), where diffsol's ESDIRK34 ends 4-6 x off at 1e-9;
+    // 5.3 internal steps per 1 ms step against ESDIRK34's 18 (`cargo bench --bench cs_step`).
 
     fn validate(&self) -> Result<(), String> {
         if self.j_rotor <= 0.0 {

@@ -1,0 +1,100 @@
+//! The RODAS4 fast path (`src/model/rosenbrock.rs`) on a model with a closed-form solution and on
+//! the ways a step fails: `der(x) = x^2 + u` blows up at a finite time, and its derivative is
+//! NaN while `u < -10`. A failed integration must say why and leave the model's states and
+//! driven inputs as they were at the start.
+
+use exosim::model::solver::{integrate_driven, InputPolynomial, Method};
+use exosim::model::{Jacobian, Model, ModelInfo};
+use exosim::ModelInterface;
+use serde::{Deserialize, Serialize};
+
+/// `der(x) = x^2 + u`: from x(0) = x0 < 0 with u = 0, x(t) = x0 / (1 - x0 t); from x0 > 0 it
+/// reaches infinity at t = 1/x0.
+#[derive(ModelInterface, Clone, Serialize, Deserialize)]
+struct Riccati {
+    #[var(
+        causality = "input",
+        unit = "1",
+        start = 0.0,
+        description = "added to the rate; NaN rate below -10"
+    )]
+    u: f64,
+    #[var(
+        state,
+        unit = "1",
+        start = 1.0,
+        initial = "exact",
+        description = "the state"
+    )]
+    x: f64,
+}
+
+impl Model for Riccati {
+    const INFO: ModelInfo = ModelInfo {
+        name: "Riccati",
+        description: "test model: der(x) = x^2 + u",
+        equations: &["der(x) = x^2 + u"],
+        default_experiment: (0.0, 1.0, 0.1),
+    };
+    fn derivatives(&self, _t: f64, dx: &mut [f64]) {
+        dx[0] = if self.u < -10.0 {
+            f64::NAN
+        } else {
+            self.x * self.x + self.u
+        };
+    }
+    fn calculate(&mut self, _t: f64) {}
+    fn jacobian(&self, _t: f64, jac: &mut Jacobian) -> bool {
+        jac.set(0, 0, 2.0 * self.x);
+        jac.set(0, 1, 1.0);
+        true
+    }
+}
+
+fn model(x0: f64, u: f64) -> Riccati {
+    Riccati { u, x: x0 }
+}
+
+#[test]
+fn rodas4_follows_the_closed_form_solution() {
+    // x0 = -2 over [0, 1]: x(1) = -2/3, checked to 1e-9 relative at a local tolerance of 1e-10.
+    let mut m = model(-2.0, 0.0);
+    let r = integrate_driven(Method::Rodas4, &mut m, 0.0, 1.0, 1e-10, 0.0, &[]).unwrap();
+    let exact = -2.0 / 3.0;
+    assert!(
+        ((m.x - exact) / exact).abs() < 1e-9,
+        "x(1) = {}, exact {exact} ({r:?})",
+        m.x
+    );
+    assert!(r.steps > 1 && r.jacobian_evals == r.steps, "{r:?}");
+    assert!(r.last_step > 0.0 && r.last_step.is_finite(), "{r:?}");
+}
+
+#[test]
+fn a_blow_up_fails_the_step_and_puts_the_state_back() {
+    // x0 = 1 reaches infinity at t = 1; the interval [0, 2] cannot be integrated.
+    let mut m = model(1.0, 0.0);
+    let e = integrate_driven(Method::Rodas4, &mut m, 0.0, 2.0, 1e-6, 0.0, &[]).unwrap_err();
+    println!("blow-up: {e}");
+    assert!(e.contains("failed"), "{e}");
+    assert_eq!((m.x, m.u), (1.0, 0.0), "{e}");
+}
+
+#[test]
+fn non_finite_derivatives_fail_the_step_and_put_the_driven_input_back() {
+    // u falls from 0 at 20 per second and passes -10 at t = 0.5: the derivative turns NaN there.
+    let mut m = model(-1.0, 0.0);
+    let ramp = InputPolynomial {
+        vr: 0,
+        value: 0.0,
+        derivatives: [-20.0, 0.0, 0.0],
+    };
+    let e = integrate_driven(Method::Rodas4, &mut m, 0.0, 1.0, 1e-6, 0.0, &[ramp]).unwrap_err();
+    println!("NaN rate: {e}");
+    assert!(e.contains("not finite"), "{e}");
+    assert_eq!((m.x, m.u), (-1.0, 0.0), "{e}");
+    // The same ramp over [0, 0.4] stays finite and ends with the input at its end value.
+    let r = integrate_driven(Method::Rodas4, &mut m, 0.0, 0.4, 1e-6, 0.0, &[ramp]);
+    assert!(r.is_ok(), "{r:?}");
+    assert_eq!(m.u, -8.0);
+}

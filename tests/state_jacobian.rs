@@ -1,0 +1,93 @@
+//! `Model::state_jacobian` overrides (what the integrator reads) against the state rows of the
+//! full analytic `Model::jacobian` (itself checked against finite differences in each model's
+//! tests), at operating points that reach every branch: PID limited and free, each controller
+//! type; cylinder spool on either side, beyond its stroke, at a stop, chambers cavitating.
+
+use exosim::model::solver::jacobian_shape;
+use exosim::model::{Jacobian, Model};
+use hydraulic_cylinder::HydraulicCylinder as Cyl;
+use pid_controller::{controller_type, PidController as Pid};
+
+/// Every entry of the state rows of `state_jacobian` equals the full Jacobian's within 1e-12 of
+/// the row's largest entry (the two may sum the same terms in another order).
+fn assert_state_block_matches<M: Model>(model: &M, case: &str) {
+    let (rows, cols) = jacobian_shape::<M>();
+    let mut full = Jacobian::zeros(rows, cols);
+    assert!(
+        model.jacobian(0.0, &mut full),
+        "{case}: no analytic Jacobian"
+    );
+    // Filled with NaN first: an entry the override leaves out shows.
+    let mut states = Jacobian::zeros(rows, cols);
+    states.data.fill(f64::NAN);
+    assert!(model.state_jacobian(0.0, &mut states), "{case}");
+    // The state rows over every column: the integrator reads the input columns too (df/du
+    // du/dt with driven inputs).
+    let n = M::N_STATES;
+    for r in 0..n {
+        let scale = (0..cols).map(|c| full.get(r, c).abs()).fold(0.0, f64::max);
+        for c in 0..cols {
+            let (a, b) = (states.get(r, c), full.get(r, c));
+            assert!(
+                (a - b).abs() <= 1e-12 * scale,
+                "{case}: entry ({r}, {c}) is {a} in state_jacobian, {b} in jacobian"
+            );
+        }
+    }
+}
+
+#[test]
+fn pid_state_jacobian_is_the_state_rows_of_its_jacobian() {
+    for kind in [
+        controller_type::P,
+        controller_type::PI,
+        controller_type::PD,
+        controller_type::PID,
+    ] {
+        for (y_max, error) in [(1e6, 0.3), (0.5, 3.0), (0.5, -3.0)] {
+            let mut m = Pid {
+                controller_type: kind,
+                y_max,
+                k: 2.0,
+                td: 0.1,
+                ..Pid::default()
+            };
+            m.initialize(0.0).unwrap();
+            (m.u_s, m.u_m) = (error, 0.0);
+            (m.x_i, m.x_d) = (0.4, -0.2);
+            assert_state_block_matches(
+                &m,
+                &format!("PID type {kind}, yMax {y_max}, error {error}"),
+            );
+        }
+    }
+}
+
+#[test]
+fn cylinder_state_jacobian_is_the_state_rows_of_its_jacobian() {
+    let mut points = Vec::new();
+    for x_v in [0.4, -0.4, 1.2, -1.0] {
+        for (p_a, p_b) in [(5e6, 2e6), (-0.1e6, 3e6), (1e5, -0.0995e6)] {
+            for (x, v, v_v) in [(0.05, 0.1, 0.0), (0.0, -0.01, 2.0), (0.1, 0.02, -3.0)] {
+                points.push((x_v, p_a, p_b, x, v, v_v));
+            }
+        }
+    }
+    for order in [1, 2] {
+        for &(x_v, p_a, p_b, x, v, v_v) in &points {
+            let mut m = Cyl {
+                valve_order: order,
+                ..Cyl::default()
+            };
+            m.initialize(0.0).unwrap();
+            (m.x_v, m.p_a, m.p_b, m.x, m.v, m.u) = (x_v, p_a, p_b, x, v, 0.3);
+            if order == 2 {
+                m.v_v = v_v;
+            }
+            assert_state_block_matches(
+                &m,
+                &format!("cylinder order {order}, x_v {x_v}, p_A {p_a}, p_B {p_b}, x {x}, v {v}"),
+            );
+        }
+    }
+}
