@@ -110,11 +110,15 @@ fn stall_and_free_speed(p: f64) -> (f64, f64) {
     stall_and_free_speed_ints(p, &[])
 }
 
-/// `stall_and_free_speed` with Integer parameters (`correction`).
+/// `stall_and_free_speed` with Integer parameters (`correction`). The free speed extrapolates
+/// from two torques (it amplifies their errors about threefold) and is checked to 1e-6: the
+/// integration runs at 1e-8, and for 1 s (after 0.5 s the speed factor at 0.5 bar is still
+/// 1.4e-6 off, the same at tolerances 1e-6, 1e-8 and 1e-10: the motor is not yet steady).
 fn stall_and_free_speed_ints(p: f64, ints: &[(&str, i32)]) -> (f64, f64) {
-    let stall = steady(&at_pressure_ints(p, &[], ints), 0.0, 0.5);
+    let tight = [("solver.relativeTolerance", 1e-8)];
+    let stall = steady(&at_pressure_ints(p, &tight, ints), 0.0, 1.0);
     let w2 = 0.5 * W_FREE / N;
-    let t2 = steady(&at_pressure_ints(p, &[], ints), w2, 0.5);
+    let t2 = steady(&at_pressure_ints(p, &tight, ints), w2, 1.0);
     (stall, N * w2 * stall / (stall - t2))
 }
 
