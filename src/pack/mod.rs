@@ -557,7 +557,7 @@ pub fn documentation<M: Model>() -> String {
          <code>fmi2SetRealInputDerivatives</code>) and the states are integrated by an L-stable, \
          error-controlled method ({}; diffsol's ESDIRK34 where a model has no analytic Jacobian) whose \
          global error at the communication points, relative to each state's range, the relative \
-         tolerance <code>{}</code> (default {}) is to bound (measured cases and exceptions: the \
+         tolerance <code>{}</code> (default {}) is to bound (the measured cases: the \
          project's README). Exported by exosim {}.</p>",
         M::INTEGRATOR.description(),
         fmi2::TOLERANCE_NAME,
