@@ -252,7 +252,8 @@ fn pneumatic_motion(t: f64) -> [f64; 4] {
 
 /// Beyond the cases: the pneumatic motor, whose efficiency blend switches with the sign
 /// of the power and whose harmonic drive is stiff, at the same bound as the others. RODAS4 (its
-/// integrator) measured worst 0.40 x the tolerance (H = 1e-2 s, 1e-6); diffsol's ESDIRK34, its
+/// integrator) measured worst 0.40 x the tolerance (H = 1e-2 s, 1e-6), with second-order valves
+/// and hysteresis 0.50 x (H = 1e-4 s, 1e-9); diffsol's ESDIRK34, its
 /// integrator before, ended 1.04 x off at 1e-6 and 4-6 x at 1e-9
 /// (`GLOBAL_ERROR_METHOD=esdirk34 GLOBAL_ERROR_REPORT_ONLY=1`).
 #[test]
@@ -264,6 +265,18 @@ fn pneumatic_motor_valves_modulating() {
     check_within(
         "PneumaticMotor",
         Pm::default(),
+        0.5,
+        inputs,
+        &[(1e-6, 1.0), (1e-9, 1.0)],
+    );
+    // The second-order valves with hysteresis (more states moving, a rounded switch).
+    check_within(
+        "PneumaticMotor, second-order valves with hysteresis",
+        Pm {
+            valve_order: 2,
+            hysteresis: 0.5,
+            ..Pm::default()
+        },
         0.5,
         inputs,
         &[(1e-6, 1.0), (1e-9, 1.0)],
@@ -281,8 +294,9 @@ fn motion_rates(t: f64) -> [f64; 3] {
 }
 
 /// The same motion with the inputs given as (value, slope) at each communication point, as a
-/// master with `fmi2SetRealInputDerivatives` gives them: the fast path then integrates with time
-/// as an extra unknown, which this checks against the reference driven the same way.
+/// master with `fmi2SetRealInputDerivatives` gives them: the fast path then integrates with the
+/// stages' `h d_i df/dt` term (df/du du/dt), which this checks against the reference driven the
+/// same way.
 #[test]
 fn cylinder_valve_driven_motion_with_input_slopes() {
     let inputs = |m: &mut Cyl, t: f64| {

@@ -1,12 +1,14 @@
 //! `Model::state_jacobian` overrides (what the integrator reads) against the state rows of the
 //! full analytic `Model::jacobian` (itself checked against finite differences in each model's
 //! tests), at operating points that reach every branch: PID limited and free, each controller
-//! type; cylinder spool on either side, beyond its stroke, at a stop, chambers cavitating.
+//! type; cylinder spool on either side, beyond its stroke, at a stop, chambers cavitating;
+//! pneumatic motor driving and back-driven, both valve orders.
 
 use exosim::model::solver::jacobian_shape;
-use exosim::model::{Jacobian, Model};
+use exosim::model::{Jacobian, Model, ModelInterface};
 use hydraulic_cylinder::HydraulicCylinder as Cyl;
 use pid_controller::{controller_type, PidController as Pid};
+use pneumatic_motor::PneumaticMotor as Pm;
 
 /// Every entry of the state rows of `state_jacobian` equals the full Jacobian's within 1e-12 of
 /// the row's largest entry (the two may sum the same terms in another order).
@@ -88,6 +90,34 @@ fn cylinder_state_jacobian_is_the_state_rows_of_its_jacobian() {
                 &m,
                 &format!("cylinder order {order}, x_v {x_v}, p_A {p_a}, p_B {p_b}, x {x}, v {v}"),
             );
+        }
+    }
+}
+
+#[test]
+fn pneumatic_motor_state_jacobian_is_the_state_rows_of_its_jacobian() {
+    // States p_A, p_B, r_A, r_B, uh_A, uh_B, theta_m, omega_m, phi, tau_FB; inputs u_A, u_B,
+    // theta_out, omega_out (points of tests/pneumatic_motor.rs's Jacobian check).
+    let points: [[f64; 14]; 3] = [
+        [
+            4.5e5, 1.2e5, 3e5, -2e5, 7.5, 2.2, 31.0, 350.0, 4.6e-4, 25.0, 8.0, 2.0, 0.3, 2.0,
+        ],
+        [
+            2.2e5, 5.5e5, -1e5, 4e4, 3.1, 9.2, -12.0, -600.0, -9.1e-4, -40.0, 3.0, 9.0, -0.1, -4.0,
+        ],
+        [
+            4.3e5, 1.2e5, 0.0, 0.0, 6.1, 2.1, 1.0, -2.0, 3e-4, 20.0, 6.0, 2.0, 0.1, -0.01,
+        ],
+    ];
+    for order in [1, 2] {
+        for x in points {
+            let mut m = Pm {
+                valve_order: order,
+                ..Pm::default()
+            };
+            m.set_states(&x[..10]);
+            (m.u_a, m.u_b, m.theta_out, m.omega_out) = (x[10], x[11], x[12], x[13]);
+            assert_state_block_matches(&m, &format!("motor order {order} at {x:?}"));
         }
     }
 }

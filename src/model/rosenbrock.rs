@@ -115,10 +115,13 @@ impl Workspace {
 /// Integrates the model from `t0` to `t1` with RODAS4 at local relative tolerance `rtol`
 /// (absolute `rtol * nominal` per state), the `inputs` following their polynomials (clamped to
 /// their ranges) and the other inputs held. `first_step` is the first internal step to try
-/// (0: 1 % of the interval); the report's `last_step` is the step the controller proposes next.
+/// (0: 1 % of the interval); the report's `last_step` is the step the controller proposed after
+/// the interval's first internal step (the next interval's first step takes a like kick of its
+/// new inputs).
 ///
 /// Returns `None`, with the model untouched, when the fast path does not apply: more than
-/// [`MAX_STATES`] states, or no analytic Jacobian. On error the model is untouched too.
+/// [`MAX_STATES`] states, or no analytic Jacobian. On error the states are put back and each
+/// driven input is set to its polynomial's start value.
 pub fn integrate<M: Model>(
     model: &mut M,
     t0: f64,

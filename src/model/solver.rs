@@ -82,14 +82,15 @@ impl Method {
 
     /// Local relative tolerance per unit of the requested global tolerance: with
     /// `rtol = tolerance * tolerance_factor()` every state at every communication point stays
-    /// within `tolerance` times its range of a tight reference (`tests/global_error.rs`, PID
-    /// analytic cases and the cylinder's valve-driven motion at H = 1e-4, 1e-3, 1e-2 s).
-    /// RODAS4's global error there reaches 11 x its local tolerance (measured worst: the
-    /// cylinder with input slopes at H = 1e-3 s and 1e-6, where the spool's slow mode gathers
-    /// the error of about ten steps), hence 0.05; diffsol's schemes end up to 25 times their
-    /// local tolerance off on the PID's derivative kick and hundreds of times on the pneumatic
-    /// motor, hence their blanket 1e-3 (which the pneumatic motor still exceeds at 1e-9, see
-    /// `tests/global_error.rs`).
+    /// within `tolerance` times its range of a tight reference (`tests/global_error.rs`: PID
+    /// analytic cases, the cylinder's valve-driven motion, the pneumatic motor with its valves
+    /// modulating, at H = 1e-4, 1e-3, 1e-2 s). RODAS4's global error there reaches 11 x its local
+    /// tolerance (measured worst: the cylinder with input slopes at H = 1e-3 s and 1e-6, where
+    /// the spool's slow mode gathers the error of about ten steps), hence 0.05; diffsol's schemes
+    /// end up to 25 times their local tolerance off on the PID's derivative kick and hundreds of
+    /// times on the pneumatic motor, hence their blanket 1e-3 (with which ESDIRK34 still ends 4-6
+    /// x the tolerance off on the motor at 1e-9: `GLOBAL_ERROR_METHOD=esdirk34
+    /// GLOBAL_ERROR_REPORT_ONLY=1 cargo test --release --test global_error pneumatic`).
     pub fn tolerance_factor(self) -> f64 {
         match self {
             Method::Rodas4 => RODAS4_TOLERANCE_FACTOR,

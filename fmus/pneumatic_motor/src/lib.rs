@@ -1197,7 +1197,8 @@ impl Model for PneumaticMotor {
 
     // The default RODAS4: within the tolerance of a tight reference at 1e-6 and 1e-9
     // (`tests/global_error.rs`, worst 0.40 x), where diffsol's ESDIRK34 ends 4-6 x off at 1e-9;
-    // 5.3 internal steps per 1 ms step against ESDIRK34's 18 (`cargo bench --bench cs_step`).
+    // 4.95 internal steps per 1 ms step of the bench's motion against ESDIRK34's 18.0
+    // (`cargo bench --bench cs_step`).
 
     fn validate(&self) -> Result<(), String> {
         if self.j_rotor <= 0.0 {
@@ -1271,6 +1272,18 @@ impl Model for PneumaticMotor {
         self.q_air = e.q_air;
         self.p_pn = e.p_pn;
         self.p_mech = e.p_mech;
+    }
+
+    fn state_jacobian(&self, _time: f64, jac: &mut Jacobian) -> bool {
+        // The state rows of `jacobian` (all the integrator reads), with nothing allocated.
+        let p = self.point();
+        let e = self.eval(std::array::from_fn(|i| Dual::var(p[i], i)));
+        for (r, d) in e.der.iter().enumerate() {
+            for (c, value) in d.g.iter().enumerate() {
+                jac.set(r, c, *value);
+            }
+        }
+        true
     }
 
     fn jacobian(&self, _time: f64, jac: &mut Jacobian) -> bool {
