@@ -1276,23 +1276,17 @@ impl Model for PneumaticMotor {
 
     fn state_jacobian(&self, _time: f64, jac: &mut Jacobian) -> bool {
         // The state rows of `jacobian` (all the integrator reads), with nothing allocated.
-        let p = self.point();
-        let e = self.eval(std::array::from_fn(|i| Dual::var(p[i], i)));
-        for (r, d) in e.der.iter().enumerate() {
-            for (c, value) in d.g.iter().enumerate() {
-                jac.set(r, c, *value);
-            }
-        }
+        let (_, e) = self.eval_with_gradients();
+        write_state_rows(&e, jac);
         true
     }
 
     fn jacobian(&self, _time: f64, jac: &mut Jacobian) -> bool {
-        let p = self.point();
-        let e = self.eval(std::array::from_fn(|i| Dual::var(p[i], i)));
+        let (p, e) = self.eval_with_gradients();
         let unit = |i: usize| Dual::var(p[i], i).g;
-        let mut rows: Vec<[f64; NC]> = e.der.iter().map(|d| d.g).collect();
+        let mut outputs: Vec<[f64; NC]> = Vec::new();
         for vr in real_outputs::<Self>() {
-            rows.push(match vr {
+            outputs.push(match vr {
                 Self::VR_P_A => unit(P_A),
                 Self::VR_P_B => unit(P_B),
                 Self::VR_OMEGA_M => unit(W),
@@ -1306,12 +1300,31 @@ impl Model for PneumaticMotor {
                 _ => return false,
             });
         }
-        for (r, row) in rows.iter().enumerate() {
+        write_state_rows(&e, jac);
+        for (k, row) in outputs.iter().enumerate() {
             for (c, value) in row.iter().enumerate() {
-                jac.set(r, c, *value);
+                jac.set(e.der.len() + k, c, *value);
             }
         }
         true
+    }
+}
+
+impl PneumaticMotor {
+    /// The evaluation on dual numbers at the current point: every result with its gradient over
+    /// the states and Real inputs; and the point.
+    fn eval_with_gradients(&self) -> ([f64; NC], Eval<Dual>) {
+        let p = self.point();
+        (p, self.eval(std::array::from_fn(|i| Dual::var(p[i], i))))
+    }
+}
+
+/// Writes the state-derivative rows of the Jacobian from a dual evaluation.
+fn write_state_rows(e: &Eval<Dual>, jac: &mut Jacobian) {
+    for (r, d) in e.der.iter().enumerate() {
+        for (c, value) in d.g.iter().enumerate() {
+            jac.set(r, c, *value);
+        }
     }
 }
 
