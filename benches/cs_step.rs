@@ -3,6 +3,9 @@
 //!   function pointer as a host calls them) next to the same work on the Rust model directly: the
 //!   ratio is the adapter's overhead;
 //! - HydraulicCylinder through the C ABI during a valve-driven motion, next to the PID;
+//! - both again with the inputs' slopes handed over before each step
+//!   (`fmi2SetRealInputDerivatives`, order 1, as the master does for an FMU that can interpolate
+//!   its inputs), so that the FMU integrates ramps instead of held values;
 //! - PneumaticMotor through the C ABI while both valves modulate and the body moves the output
 //!   shaft (a trunk flexion-like motion of seed 004), and diffsol's three stiff schemes on it.
 //! - HumanBody through the C ABI: the trunk configuration of seed 004 (all joints driven, hip
@@ -41,6 +44,22 @@ fn motion(t: f64) -> [f64; 3] {
         0.025 + 0.01 * (w * t).sin(),
         0.01 * w * (w * t).cos(),
     ]
+}
+
+/// Time derivatives of [`motion`] (what a master that extrapolates hands over by
+/// `fmi2SetRealInputDerivatives`).
+fn motion_rates(t: f64) -> [f64; 3] {
+    let w = 2.0 * std::f64::consts::PI;
+    [
+        w * (2.0 * w * t).cos(),
+        0.01 * w * (w * t).cos(),
+        -0.01 * w * w * (w * t).sin(),
+    ]
+}
+
+/// Time derivative of [`setpoint`].
+fn setpoint_rate(t: f64) -> f64 {
+    2.0 * std::f64::consts::PI * (2.0 * std::f64::consts::PI * t).cos()
 }
 
 /// Valve voltages and output-shaft angle and speed of the pneumatic motor at time t: valves
@@ -172,15 +191,27 @@ impl std::fmt::Display for Work {
 }
 
 /// What the integrator does per communication step over 1 s, as `fmi2DoStep` runs it.
-fn work<M: Model>(method: Method, mut model: M, mut inputs: impl FnMut(&mut M, f64)) -> Work {
+fn work<M: Model>(method: Method, model: M, inputs: impl FnMut(&mut M, f64)) -> Work {
+    work_driven(method, model, inputs, |_| Vec::new())
+}
+
+/// [`work`] with the inputs `slopes(t)` returns following their first-order polynomials over
+/// each step (as after `fmi2SetRealInputDerivatives`).
+fn work_driven<M: Model>(
+    method: Method,
+    mut model: M,
+    mut inputs: impl FnMut(&mut M, f64),
+    slopes: impl Fn(f64) -> Vec<solver::InputPolynomial>,
+) -> Work {
     model.initialize(0.0).unwrap();
     let mut ws = solver::Workspace::new::<M>();
     let rtol = instance_tolerance(method, DEFAULT_TOLERANCE);
     let (mut t, mut first, mut sum) = (0.0, 0.0, [0usize; 4]);
     for _ in 0..1000 {
         inputs(&mut model, t);
-        let r =
-            solver::integrate_in(method, &mut model, t, t + H, rtol, first, &[], &mut ws).unwrap();
+        let driven = slopes(t);
+        let r = solver::integrate_in(method, &mut model, t, t + H, rtol, first, &driven, &mut ws)
+            .unwrap();
         first = r.last_step;
         sum[0] += r.steps;
         sum[1] += r.f_evals;
@@ -237,15 +268,38 @@ fn bench_c_abi<M: Model, const N: usize>(
     values: impl Fn(f64) -> [f64; N],
     output: u32,
 ) {
+    bench_c_abi_driven::<M, N>(group, name, log, params, inputs, values, None, output);
+}
+
+/// [`bench_c_abi`], with the inputs' first derivatives `rates(t)` also set
+/// (`fmi2SetRealInputDerivatives`, order 1) before each step when given.
+#[allow(clippy::too_many_arguments)]
+fn bench_c_abi_driven<M: Model, const N: usize>(
+    group: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>,
+    name: &str,
+    log: &LogSink,
+    params: &[(u32, f64)],
+    inputs: [u32; N],
+    values: impl Fn(f64) -> [f64; N],
+    rates: Option<&dyn Fn(f64) -> [f64; N]>,
+    output: u32,
+) {
     let set_real = x::set_real::<M>;
+    let set_rates = x::set_real_input_derivatives::<M>;
     let get_real = x::get_real::<M>;
     let do_step = x::do_step::<M>;
+    let orders = [1; N];
     unsafe {
         let comp = instance::<M>(log, params);
         let (mut t, mut y) = (0.0, 0.0);
         group.bench_function(name, |b| {
             b.iter(|| {
                 set_real(comp, inputs.as_ptr(), N, values(t).as_ptr());
+                if let Some(rates) = rates {
+                    let r = rates(t);
+                    let status = set_rates(comp, inputs.as_ptr(), N, orders.as_ptr(), r.as_ptr());
+                    assert_eq!(status, fmi2Status::fmi2OK);
+                }
                 assert_eq!(do_step(comp, t, H, 1), fmi2Status::fmi2OK);
                 t += H;
                 get_real(comp, &output, 1, &mut y);
@@ -276,6 +330,35 @@ fn bench(c: &mut Criterion) {
         "HydraulicCylinder ({:?}): {}",
         Cyl::INTEGRATOR,
         work(Cyl::INTEGRATOR, Cyl::default(), cyl_inputs)
+    );
+    let cyl_slopes = |t: f64| {
+        let (u, r) = (motion(t), motion_rates(t));
+        [Cyl::VR_U, Cyl::VR_X, Cyl::VR_V]
+            .iter()
+            .enumerate()
+            .map(|(i, &vr)| solver::InputPolynomial {
+                vr,
+                value: u[i],
+                derivatives: [r[i], 0.0, 0.0],
+            })
+            .collect()
+    };
+    println!(
+        "HydraulicCylinder with input slopes ({:?}): {}",
+        Cyl::INTEGRATOR,
+        work_driven(Cyl::INTEGRATOR, Cyl::default(), cyl_inputs, cyl_slopes)
+    );
+    let pid_slopes = |t: f64| {
+        vec![solver::InputPolynomial {
+            vr: Pid::VR_U_S,
+            value: setpoint(t),
+            derivatives: [setpoint_rate(t), 0.0, 0.0],
+        }]
+    };
+    println!(
+        "PidController with input slopes ({:?}): {}",
+        Pid::INTEGRATOR,
+        work_driven(Pid::INTEGRATOR, pid.clone(), pid_inputs, pid_slopes)
     );
     println!(
         "PneumaticMotor ({:?}): {}",
@@ -349,6 +432,27 @@ fn bench(c: &mut Criterion) {
         &[],
         [Cyl::VR_U, Cyl::VR_X, Cyl::VR_V],
         motion,
+        Cyl::VR_FORCE,
+    );
+    let pid_rates = |t: f64| [setpoint_rate(t), 0.0];
+    bench_c_abi_driven::<Pid, 2>(
+        &mut group,
+        "pid_fmi2_c_abi_input_slopes",
+        &log,
+        &[(Pid::VR_Y_MAX, 1e6), (Pid::VR_K, 2.0)],
+        [Pid::VR_U_S, Pid::VR_U_M],
+        |t| [setpoint(t), 0.1],
+        Some(&pid_rates),
+        Pid::VR_Y,
+    );
+    bench_c_abi_driven::<Cyl, 3>(
+        &mut group,
+        "hydraulic_fmi2_c_abi_input_slopes",
+        &log,
+        &[],
+        [Cyl::VR_U, Cyl::VR_X, Cyl::VR_V],
+        motion,
+        Some(&motion_rates),
         Cyl::VR_FORCE,
     );
     bench_c_abi::<Pm, 4>(

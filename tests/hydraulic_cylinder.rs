@@ -7,7 +7,8 @@ use exosim::fmi2::abi::fmi2Status::*;
 use exosim::fmi2::export as x;
 use exosim::model::{jacobian_fd, Model, ModelInterface};
 use hydraulic_cylinder::{
-    bulk_modulus, end_stop, friction, orifice_flow, regularized_root, HydraulicCylinder as Cyl,
+    bulk_modulus, end_stop, exp_small, friction, orifice_flow, regularized_root,
+    HydraulicCylinder as Cyl,
 };
 
 const IN: f64 = 0.0254;
@@ -253,6 +254,28 @@ fn bulk_modulus_table_with_half_a_percent_of_air() {
         1.6e9,
         "no air: the liquid modulus"
     );
+}
+
+#[test]
+fn exp_small_agrees_with_libm() {
+    // Within 2 ulps of libm's exp over its series range, equal to it beyond (a million points
+    // across [-0.1, 0.1], the edges of the series range included).
+    let n = 1_000_000;
+    let mut worst: f64 = 0.0;
+    for i in 0..=n {
+        let x = -0.1 + 0.2 * i as f64 / n as f64;
+        let (ours, libm) = (exp_small(x), x.exp());
+        let e = (ours - libm).abs() / libm;
+        if x.abs() > 0.0625 {
+            assert_eq!(ours, libm, "beyond the series at x = {x}");
+        }
+        worst = worst.max(e);
+    }
+    for x in [0.0625, -0.0625, 0.0625f64.next_down(), 0.0] {
+        let e = (exp_small(x) - x.exp()).abs() / x.exp();
+        worst = worst.max(e);
+    }
+    assert!(worst <= 2.0 * f64::EPSILON, "worst {worst:e} relative");
 }
 
 #[test]

@@ -1,5 +1,5 @@
-//! `Model::state_jacobian` overrides (what the integrator reads) against the state rows of the
-//! full analytic `Model::jacobian` (itself checked against finite differences in each model's
+//! `Model::state_jacobian` and `Model::derivatives_and_state_jacobian` overrides (what the
+//! integrator reads) against the state rows of the full analytic `Model::jacobian` (itself checked against finite differences in each model's
 //! tests), at operating points that reach every branch: PID limited and free, each controller
 //! type; cylinder spool on either side, beyond its stroke, at a stop, chambers cavitating;
 //! pneumatic motor driving and back-driven, both valve orders.
@@ -33,6 +33,30 @@ fn assert_state_block_matches<M: Model>(model: &M, case: &str) {
             assert!(
                 (a - b).abs() <= 1e-12 * scale,
                 "{case}: entry ({r}, {c}) is {a} in state_jacobian, {b} in jacobian"
+            );
+        }
+    }
+    // The combined call the integrator makes at each step's start gives exactly what the two
+    // separate calls give.
+    let mut dx = vec![0.0; n];
+    model.derivatives(0.0, &mut dx);
+    let mut both_dx = vec![f64::NAN; n];
+    let mut both = Jacobian::zeros(rows, cols);
+    both.data.fill(f64::NAN);
+    assert!(
+        model.derivatives_and_state_jacobian(0.0, &mut both_dx, &mut both),
+        "{case}"
+    );
+    assert_eq!(
+        both_dx, dx,
+        "{case}: derivatives_and_state_jacobian's derivatives"
+    );
+    for r in 0..n {
+        for c in 0..cols {
+            assert_eq!(
+                both.get(r, c).to_bits(),
+                states.get(r, c).to_bits(),
+                "{case}: entry ({r}, {c}) of derivatives_and_state_jacobian"
             );
         }
     }

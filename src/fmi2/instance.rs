@@ -843,6 +843,10 @@ impl<M: Model> Instance<M> {
                     self.data.input_derivatives[k] = [0.0; 3];
                 }
                 for p in driven {
+                    let v = &M::VARIABLES[p.vr as usize];
+                    if v.min.is_none() && v.max.is_none() {
+                        continue;
+                    }
                     // The cubic's extremes lie at the ends or where its slope vanishes.
                     let [d1, d2, d3] = p.derivatives;
                     let (a, b, c) = (d3 / 2.0, d2, d1);
@@ -862,7 +866,6 @@ impl<M: Model> Instance<M> {
                         .map(|&s| p.at(s))
                         .find(|&u| solver::clamp_to_range::<M>(p.vr, u) != u);
                     if let Some(u) = outside {
-                        let v = &M::VARIABLES[p.vr as usize];
                         self.log(
                             fmi2Status::fmi2Warning,
                             "logStatusWarning",
@@ -1020,13 +1023,13 @@ impl<M: Model> Instance<M> {
         values: &[f64],
     ) -> Outcome {
         const F: &str = "fmi2SetRealInputDerivatives";
-        let inputs = real_inputs::<M>();
-        let mut at = Vec::with_capacity(vrs.len());
+        let input_index = |vr: u32| self.real_inputs.iter().position(|&i| i == vr);
+        // All checked before any is applied (a refused call changes nothing).
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
             let v = self.expect_kind(F, vr, VariableType::Real)?;
-            let Some(k) = inputs.iter().position(|&i| i == vr) else {
+            if input_index(vr).is_none() {
                 return Err(format!("{F}: {} is not a Real input", v.name));
-            };
+            }
             if v.variability != crate::model::Variability::Continuous {
                 return Err(format!(
                     "{F}: {} is a discrete input; only continuous inputs are interpolated",
@@ -1045,10 +1048,10 @@ impl<M: Model> Instance<M> {
                     v.name
                 ));
             }
-            at.push((k, order as usize - 1, value));
         }
-        for (k, order, value) in at {
-            self.data.input_derivatives[k][order] = value;
+        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
+            let k = input_index(vr).expect("checked above");
+            self.data.input_derivatives[k][order as usize - 1] = value;
             self.data.input_rates[k] = self.data.input_derivatives[k][0];
         }
         Ok(fmi2Status::fmi2OK)

@@ -323,6 +323,19 @@ pub trait Model:
     fn state_jacobian(&self, time: f64, jac: &mut Jacobian) -> bool {
         self.jacobian(time, jac)
     }
+
+    /// [`Model::derivatives`] into `dx` and [`Model::state_jacobian`] into `jac` at once, as the
+    /// integrator needs them at the start of every internal step. A model that gets both from
+    /// one evaluation overrides this (the results must equal the two separate calls).
+    fn derivatives_and_state_jacobian(
+        &self,
+        time: f64,
+        dx: &mut [f64],
+        jac: &mut Jacobian,
+    ) -> bool {
+        self.derivatives(time, dx);
+        self.state_jacobian(time, jac)
+    }
 }
 
 /// Indices of the Real inputs and Real outputs of a model (the columns and rows of [`Jacobian`]).

@@ -166,6 +166,21 @@ impl<M: Model> System<'_, M> {
         self.f_evals += 1;
         dx
     }
+
+    /// The derivatives at `(t, x)`, with the state rows of the Jacobian written into `jac`.
+    fn derivatives_and_jacobian<const N: usize>(
+        &mut self,
+        t: f64,
+        x: &Vector<N>,
+        jac: &mut Jacobian,
+    ) -> Vector<N> {
+        self.set(t, x);
+        let mut dx = Vector::<N>::zeros();
+        self.model
+            .derivatives_and_state_jacobian(t, dx.as_mut_slice(), jac);
+        self.f_evals += 1;
+        dx
+    }
 }
 
 fn run<M: Model, const N: usize>(
@@ -261,8 +276,7 @@ fn steps<M: Model, const N: usize>(
         let (f0, jac, dfdt) = match start {
             Some(s) => s,
             None => {
-                let f0 = sys.derivatives(t, x);
-                sys.model.state_jacobian(t, &mut ws.jacobian);
+                let f0 = sys.derivatives_and_jacobian(t, x, &mut ws.jacobian);
                 report.jacobian_evals += 1;
                 // Row-major, `cols` wide: the state block is the first N columns of the first
                 // N rows.

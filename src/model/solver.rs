@@ -153,15 +153,17 @@ pub struct InputPolynomial {
 
 impl InputPolynomial {
     /// The input `s` seconds after the step's start.
+    #[inline]
     pub fn at(&self, s: f64) -> f64 {
         let [d1, d2, d3] = self.derivatives;
-        self.value + s * (d1 + s * (d2 / 2.0 + s * d3 / 6.0))
+        self.value + s * (d1 + s * (0.5 * d2 + s * d3 * (1.0 / 6.0)))
     }
 
     /// Its rate of change `s` seconds after the step's start.
+    #[inline]
     pub fn rate_at(&self, s: f64) -> f64 {
         let [d1, d2, d3] = self.derivatives;
-        d1 + s * (d2 + s * d3 / 2.0)
+        d1 + s * (d2 + 0.5 * s * d3)
     }
 }
 

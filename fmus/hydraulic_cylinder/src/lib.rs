@@ -33,25 +33,98 @@ pub const CAVITATION_BAND: f64 = 5e3;
 /// Effective bulk modulus [Pa] of oil with entrained air at absolute pressure `p_abs` [Pa], and
 /// its derivative d(beta)/dp [1]: the isothermal-liquid "constant entrained air" mixture
 /// (physics.md 1.4 c). `alpha0` is the air volume fraction at `p0`, `n` the polytropic index.
-#[inline]
 pub fn bulk_modulus(p_abs: f64, beta_l: f64, alpha0: f64, n: f64, p0: f64) -> (f64, f64) {
-    if alpha0 <= 0.0 {
-        return (beta_l, 0.0);
+    AirMixture::new(beta_l, alpha0, n, p0).bulk_modulus(p_abs)
+}
+
+/// The entrained-air mixture of [`bulk_modulus`] with its parameter-only factors worked out
+/// once, so that repeated evaluations (two chambers, many stages) share them.
+#[derive(Clone, Copy, Debug)]
+pub struct AirMixture {
+    beta_l: f64,
+    inv_beta_l: f64,
+    /// Air-to-liquid volume ratio at `p0`, alpha0 / (1 - alpha0); 0 without air.
+    r: f64,
+    /// beta_L / n.
+    c: f64,
+    inv_n: f64,
+    p0: f64,
+}
+
+impl AirMixture {
+    /// Liquid bulk modulus `beta_l` [Pa], air fraction `alpha0` [1] at absolute pressure `p0`
+    /// [Pa], polytropic index `n` [1].
+    pub fn new(beta_l: f64, alpha0: f64, n: f64, p0: f64) -> Self {
+        Self {
+            beta_l,
+            inv_beta_l: 1.0 / beta_l,
+            r: if alpha0 > 0.0 {
+                alpha0 / (1.0 - alpha0)
+            } else {
+                0.0
+            },
+            c: beta_l / n,
+            inv_n: 1.0 / n,
+            p0,
+        }
     }
-    let r = alpha0 / (1.0 - alpha0);
-    let e = (-(p_abs - p0) / beta_l).exp();
-    let g = if n == 1.0 {
-        p0 / p_abs
-    } else {
-        (p0 / p_abs).powf(1.0 / n)
-    };
-    let c = beta_l / n;
-    let num = e + r * g;
-    let den = e + r * c * g / p_abs;
-    let d_num = -e / beta_l - r * g / (n * p_abs);
-    let d_den = -e / beta_l - r * c * g * (1.0 / n + 1.0) / (p_abs * p_abs);
-    let beta = beta_l * num / den;
-    (beta, beta_l * (d_num * den - num * d_den) / (den * den))
+
+    /// beta = beta_L (e + r g) / (e + r (beta_L / n) g / p), e = exp(-(p - p0) / beta_L),
+    /// g = (p0 / p)^(1/n), at absolute pressure `p_abs` [Pa]; and d(beta)/dp.
+    #[inline]
+    pub fn bulk_modulus(&self, p_abs: f64) -> (f64, f64) {
+        if self.r == 0.0 {
+            return (self.beta_l, 0.0);
+        }
+        let inv_p = 1.0 / p_abs;
+        let e = exp_small(-(p_abs - self.p0) * self.inv_beta_l);
+        let g = if self.inv_n == 1.0 {
+            self.p0 * inv_p
+        } else {
+            (self.p0 * inv_p).powf(self.inv_n)
+        };
+        let rg = self.r * g;
+        let rcg_p = self.c * rg * inv_p;
+        let num = e + rg;
+        let den = e + rcg_p;
+        let inv_den = 1.0 / den;
+        let e_l = e * self.inv_beta_l;
+        let d_num = -e_l - rg * self.inv_n * inv_p;
+        let d_den = -e_l - rcg_p * (self.inv_n + 1.0) * inv_p;
+        (
+            self.beta_l * num * inv_den,
+            self.beta_l * (d_num * den - num * d_den) * inv_den * inv_den,
+        )
+    }
+}
+
+/// `exp(x)`, by its Taylor series to `x^10` (Horner) for `|x| <= 1/16`, where the truncation is
+/// below 1e-19 and the result within two ulps of libm's, at about a fifth of its cost; libm
+/// beyond. The liquid's compression factor `exp(-(p - p0)/beta_L)` lives there (|x| < 0.05 up
+/// to 800 bar at the default beta_L of 1.6 GPa) and is evaluated twice per derivative call.
+#[inline]
+pub fn exp_small(x: f64) -> f64 {
+    if x.abs() > 0.0625 {
+        return x.exp();
+    }
+    // 1/k! for k = 10 down to 1.
+    const INVERSE_FACTORIALS: [f64; 10] = [
+        1.0 / 3_628_800.0,
+        1.0 / 362_880.0,
+        1.0 / 40_320.0,
+        1.0 / 5_040.0,
+        1.0 / 720.0,
+        1.0 / 120.0,
+        1.0 / 24.0,
+        1.0 / 6.0,
+        0.5,
+        1.0,
+    ];
+    let mut sum = INVERSE_FACTORIALS[0];
+    for c in &INVERSE_FACTORIALS[1..] {
+        sum = sum * x + c;
+    }
+    sum * x + 1.0
 }
 
 /// The regularised square root `dp / (dp^2 + p_cr^2)^(1/4)` [sqrt(Pa)] and its slope: equal to
@@ -108,6 +181,16 @@ pub fn end_stop(x: f64, v: f64, stroke: f64, k: f64, d: f64) -> (f64, f64, f64) 
         (f_c - limit, if lower { 0.0 } else { -2.0 * k }, 0.0)
     } else {
         (f_c + f_d, -k, -d)
+    }
+}
+
+/// Writes `rows` (gradients over the eight Jacobian columns) into `jac` from row `first` on.
+#[inline]
+fn write_rows(jac: &mut Jacobian, first: usize, rows: &[[f64; 8]]) {
+    for (r, row) in rows.iter().enumerate() {
+        for (c, value) in row.iter().enumerate() {
+            jac.set(first + r, c, *value);
+        }
     }
 }
 
@@ -676,9 +759,27 @@ impl HydraulicCylinder {
 
     /// Transition pressure of the regularised orifice law [Pa], from Re_cr at full opening.
     pub fn p_cr(&self) -> f64 {
-        let area = self.valve_gain() / (self.cd * (2.0 / self.rho).sqrt());
-        let d_h = (4.0 * area / std::f64::consts::PI).sqrt();
-        0.5 * self.rho * (self.re_cr * self.nu / (self.cd * d_h)).powi(2)
+        self.p_cr_at_gain(self.valve_gain())
+    }
+
+    /// [`Self::p_cr`] for the valve gain `k` (= [`Self::valve_gain`]): with the opening
+    /// `A = k / (Cd sqrt(2/rho))` and its hydraulic diameter `D_H^2 = 4 A / pi`,
+    /// `p_cr = rho/2 (Re_cr nu / (Cd D_H))^2 = pi/8 sqrt(2 rho) (Re_cr nu)^2 / (Cd k)`.
+    #[inline]
+    fn p_cr_at_gain(&self, k: f64) -> f64 {
+        let re_nu = self.re_cr * self.nu;
+        std::f64::consts::FRAC_PI_8 * (2.0 * self.rho).sqrt() * re_nu * re_nu / (self.cd * k)
+    }
+
+    /// The oil's entrained-air mixture (bulk modulus law with its parameters).
+    #[inline]
+    pub fn air(&self) -> AirMixture {
+        AirMixture::new(
+            self.beta_l,
+            self.air_fraction,
+            self.polytropic_index,
+            self.p_atm,
+        )
     }
 
     /// Supply pressure in use [Pa, gauge].
@@ -691,26 +792,19 @@ impl HydraulicCylinder {
     }
 
     /// Effective bulk modulus at gauge pressure `p` and d(beta)/dp.
-    #[inline]
     pub fn beta(&self, p: f64) -> (f64, f64) {
+        self.beta_of(&self.air(), p)
+    }
+
+    /// [`Self::beta`] with the mixture `air` (= [`Self::air`]) given; below the vapour pressure
+    /// it stays at its value there.
+    #[inline]
+    fn beta_of(&self, air: &AirMixture, p: f64) -> (f64, f64) {
         let p_abs = p + self.p_atm;
         if p_abs <= self.p_vapour {
-            let (b, _) = bulk_modulus(
-                self.p_vapour,
-                self.beta_l,
-                self.air_fraction,
-                self.polytropic_index,
-                self.p_atm,
-            );
-            return (b, 0.0);
+            return (air.bulk_modulus(self.p_vapour).0, 0.0);
         }
-        bulk_modulus(
-            p_abs,
-            self.beta_l,
-            self.air_fraction,
-            self.polytropic_index,
-            self.p_atm,
-        )
+        air.bulk_modulus(p_abs)
     }
 
     /// Chamber volumes [m^3] and dV/dx at rod position `x` moving at velocity `v`. The volumes
@@ -739,7 +833,8 @@ impl HydraulicCylinder {
     fn eval<const OUTPUTS: bool>(&self) -> Eval {
         let (aa, ab) = (self.area_a(), self.area_b());
         let k = self.valve_gain();
-        let p_cr = self.p_cr();
+        let p_cr = self.p_cr_at_gain(k);
+        let air = self.air();
         let ps = self.supply();
         let dps = if self.use_supply_input { 1.0 } else { 0.0 };
         // The spool stops at its stroke (|x_v| <= 1); a state beyond it passes the full opening.
@@ -770,8 +865,8 @@ impl HydraulicCylinder {
             d_q_b[PS] = k * a * dqb * dps;
         }
         let (v_a, dv_a, v_b, dv_b) = self.volumes(self.x, self.v);
-        let (beta_a, dbeta_a) = self.beta(p_a);
-        let (beta_b, dbeta_b) = self.beta(p_b);
+        let (beta_a, dbeta_a) = self.beta_of(&air, p_a);
+        let (beta_b, dbeta_b) = self.beta_of(&air, p_b);
         let q_li = self.c_li * (p_a - p_b);
         // Net volume flows into each chamber, less the piston's displacement.
         let n_a = q_a - dv_a * self.v - q_li - self.c_le * p_a;
@@ -798,13 +893,15 @@ impl HydraulicCylinder {
             } else {
                 (1.0, 0.0)
             };
-            let rate = beta / vol * n * s;
+            let inv_vol = 1.0 / vol;
+            let stiffness = beta * inv_vol;
+            let rate = stiffness * n * s;
             let mut d = [0.0; 8];
             for (i, di) in d.iter_mut().enumerate() {
-                *di = beta / vol * dn[i] * s;
+                *di = stiffness * dn[i] * s;
             }
-            d[ip] += dbeta / vol * n * s + beta / vol * n * ds;
-            d[X] += -beta * n * s / (vol * vol) * dvol;
+            d[ip] += dbeta * inv_vol * n * s + stiffness * n * ds;
+            d[X] += -rate * inv_vol * dvol;
             (rate, d)
         };
         let (dp_a, d_dp_a) = chamber(p_a, n_a, dn_a, beta_a, dbeta_a, v_a, dv_a, PA);
@@ -953,12 +1050,19 @@ impl Model for HydraulicCylinder {
     }
 
     fn state_jacobian(&self, _time: f64, jac: &mut Jacobian) -> bool {
+        write_rows(jac, 0, &self.eval::<false>().d_der);
+        true
+    }
+
+    fn derivatives_and_state_jacobian(
+        &self,
+        _time: f64,
+        dx: &mut [f64],
+        jac: &mut Jacobian,
+    ) -> bool {
         let e = self.eval::<false>();
-        for (r, row) in e.d_der.iter().enumerate() {
-            for (c, value) in row.iter().enumerate() {
-                jac.set(r, c, *value);
-            }
-        }
+        dx.copy_from_slice(&e.der);
+        write_rows(jac, 0, &e.d_der);
         true
     }
 
@@ -976,14 +1080,7 @@ impl Model for HydraulicCylinder {
         let outputs = Self::VARIABLES
             .iter()
             .filter(|v| v.kind == VariableType::Real && v.causality == Causality::Output);
-        let mut fill = |r: usize, row: &[f64; 8]| {
-            for (c, value) in row.iter().enumerate() {
-                jac.set(r, c, *value);
-            }
-        };
-        for (r, row) in e.d_der.iter().enumerate() {
-            fill(r, row);
-        }
+        write_rows(jac, 0, &e.d_der);
         for (k, v) in outputs.enumerate() {
             let row = match v.value_reference {
                 Self::VR_FORCE => e.d_force,
@@ -996,7 +1093,7 @@ impl Model for HydraulicCylinder {
                 Self::VR_K_H => e.d_k_h,
                 _ => return false,
             };
-            fill(e.d_der.len() + k, &row);
+            write_rows(jac, e.d_der.len() + k, &[row]);
         }
         true
     }
