@@ -321,3 +321,53 @@ fn the_fast_path_integrates_a_ramp_driven_quadrature_exactly() {
     );
     assert_eq!(m.u_s, a * t1, "the input holds its end value");
 }
+
+/// `InputPolynomial::extremes` (which decides whether the stages clamp a driven input) against
+/// a dense scan of the cubic: a cubic with both turning points inside, one with a turning point
+/// beyond the span, a ramp, a parabola and a constant; exact to 1e-12 of the values' scale.
+#[test]
+fn input_polynomial_extremes_match_a_dense_scan() {
+    let span = 1e-2;
+    let cases = [
+        // u = s^3/6 d3 + s^2/2 d2 + d1 s: turning points where d1 + d2 s + d3 s^2/2 = 0.
+        (0.3, [-1.5, 600.0, -1e5]),
+        (0.3, [-1.5, 100.0, 0.0]),
+        (-0.2, [40.0, 0.0, 0.0]),
+        (0.0, [2.0, -800.0, 0.0]),
+        (0.7, [0.0, 0.0, 0.0]),
+        (0.1, [0.0, 0.0, 3e4]),
+    ];
+    for (value, derivatives) in cases {
+        let p = InputPolynomial {
+            vr: 0,
+            value,
+            derivatives,
+        };
+        let (lo, hi) = p.extremes(span);
+        let n = 100_000;
+        let (mut scan_lo, mut scan_hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for i in 0..=n {
+            let u = p.at(span * i as f64 / n as f64);
+            scan_lo = scan_lo.min(u);
+            scan_hi = scan_hi.max(u);
+        }
+        let scale = 1.0 + scan_lo.abs().max(scan_hi.abs());
+        // The scan can only miss a turning point by its spacing: (span/n)^2 curvature.
+        assert!(
+            lo <= scan_lo + 1e-12 * scale,
+            "{derivatives:?}: {lo} vs scan {scan_lo}"
+        );
+        assert!(
+            hi >= scan_hi - 1e-12 * scale,
+            "{derivatives:?}: {hi} vs scan {scan_hi}"
+        );
+        assert!(
+            scan_lo - lo <= 1e-9 * scale,
+            "{derivatives:?}: {lo} vs scan {scan_lo}"
+        );
+        assert!(
+            hi - scan_hi <= 1e-9 * scale,
+            "{derivatives:?}: {hi} vs scan {scan_hi}"
+        );
+    }
+}

@@ -847,23 +847,9 @@ impl<M: Model> Instance<M> {
                     if v.min.is_none() && v.max.is_none() {
                         continue;
                     }
-                    // The cubic's extremes lie at the ends or where its slope vanishes.
-                    let [d1, d2, d3] = p.derivatives;
-                    let (a, b, c) = (d3 / 2.0, d2, d1);
-                    let mut at = [0.0, h, 0.0, 0.0];
-                    if a != 0.0 {
-                        let disc = b * b - 4.0 * a * c;
-                        if disc >= 0.0 {
-                            at[2] = (-b + disc.sqrt()) / (2.0 * a);
-                            at[3] = (-b - disc.sqrt()) / (2.0 * a);
-                        }
-                    } else if b != 0.0 {
-                        at[2] = -c / b;
-                    }
-                    let outside = at
-                        .iter()
-                        .filter(|s| (0.0..=h).contains(*s))
-                        .map(|&s| p.at(s))
+                    let (lowest, highest) = p.extremes(h);
+                    let outside = [lowest, highest]
+                        .into_iter()
                         .find(|&u| solver::clamp_to_range::<M>(p.vr, u) != u);
                     if let Some(u) = outside {
                         self.log(

@@ -28,9 +28,7 @@
 
 use nalgebra::SMatrix;
 
-use super::solver::{
-    clamp_to_range, set_driven_inputs, InputPolynomial, StepReport, MAX_INTERNAL_STEPS,
-};
+use super::solver::{set_driven_inputs, InputPolynomial, StepReport, MAX_INTERNAL_STEPS};
 use super::{Jacobian, Model};
 
 /// Largest state count the fast path takes (larger models use diffsol).
@@ -94,9 +92,36 @@ pub struct Workspace {
     inputs: Vec<u32>,
     /// Whether the model has an analytic Jacobian (asked once, at the first call).
     analytic: Option<bool>,
-    /// Per driven input of the current call: its index in the caller's list and its column in
-    /// the Jacobian (kept so that its capacity is reused).
-    driven: Vec<(usize, usize)>,
+    /// The driven inputs of the current call (kept so that its capacity is reused).
+    driven: Vec<Driven>,
+}
+
+/// A driven input as the stages set it.
+#[derive(Clone, Copy, Debug)]
+struct Driven {
+    /// Its polynomial over the interval.
+    input: InputPolynomial,
+    /// Its column in the Jacobian, if it is one of the model's Real inputs.
+    column: Option<usize>,
+    /// Its declared range `(min, max)` when the polynomial comes near or beyond it within the
+    /// interval; `None` when no value needs clamping.
+    range: Option<(f64, f64)>,
+}
+
+impl Driven {
+    /// The input `s` seconds after the interval's start, clamped to its range as the FMU clamps
+    /// a value set from outside, and whether it was inside.
+    #[inline]
+    fn at(&self, s: f64) -> (f64, bool) {
+        let u = self.input.at(s);
+        match self.range {
+            None => (u, true),
+            Some((lo, hi)) => {
+                let clamped = u.max(lo).min(hi);
+                (clamped, clamped == u)
+            }
+        }
+    }
 }
 
 impl Workspace {
@@ -148,14 +173,17 @@ type Vector<const N: usize> = SMatrix<f64, N, 1>;
 struct System<'a, M: Model> {
     model: &'a mut M,
     t0: f64,
-    inputs: &'a [InputPolynomial],
+    driven: &'a [Driven],
     f_evals: usize,
 }
 
 impl<M: Model> System<'_, M> {
     /// Puts the state `x` and the inputs at time `t` into the model.
+    #[inline]
     fn set<const N: usize>(&mut self, t: f64, x: &Vector<N>) {
-        set_driven_inputs(self.model, self.inputs, t - self.t0);
+        for d in self.driven {
+            self.model.set_real(d.input.vr, d.at(t - self.t0).0);
+        }
         self.model.set_states(x.as_slice());
     }
 
@@ -201,10 +229,21 @@ fn run<M: Model, const N: usize>(
     }
     let mut driven = std::mem::take(&mut ws.driven);
     driven.clear();
-    for (k, p) in inputs.iter().enumerate() {
-        if let Some(col) = ws.inputs.iter().position(|&vr| vr == p.vr) {
-            driven.push((k, N + col));
-        }
+    for p in inputs {
+        let v = &M::VARIABLES[p.vr as usize];
+        let (lo, hi) = (
+            v.min.unwrap_or(f64::NEG_INFINITY),
+            v.max.unwrap_or(f64::INFINITY),
+        );
+        // Clamped where the polynomial comes within a hair of the range (the stages' times may
+        // pass the interval's end by an ulp).
+        let (lowest, highest) = p.extremes(t1 - t0);
+        let margin = 1e-9 * (1.0 + lowest.abs().max(highest.abs()));
+        driven.push(Driven {
+            input: *p,
+            column: ws.inputs.iter().position(|&vr| vr == p.vr).map(|c| N + c),
+            range: (lowest - margin < lo || highest + margin > hi).then_some((lo, hi)),
+        });
     }
     let atol =
         Vector::<N>::from_fn(|i, _| rtol * M::VARIABLES[M::STATE_VRS[i] as usize].nominal_or_one());
@@ -214,27 +253,28 @@ fn run<M: Model, const N: usize>(
     let mut sys = System {
         model,
         t0,
-        inputs,
+        driven: &driven,
         f_evals: 0,
     };
-    let result = steps(&mut sys, &mut x, t1, rtol, &atol, first_step, ws, &driven);
-    ws.driven = driven;
-    let model = sys.model;
-    match result {
+    let result = steps(&mut sys, &mut x, t1, rtol, &atol, first_step, ws);
+    let (model, f_evals) = (sys.model, sys.f_evals);
+    let outcome = match result {
         Ok(mut report) => {
             model.set_states(x.as_slice());
             set_driven_inputs(model, inputs, t1 - t0);
-            report.f_evals = sys.f_evals;
-            Some(Ok(report))
+            report.f_evals = f_evals;
+            Ok(report)
         }
         Err(reason) => {
             model.set_states(x_start.as_slice());
             for p in inputs {
                 model.set_real(p.vr, p.value);
             }
-            Some(Err(reason))
+            Err(reason)
         }
-    }
+    };
+    ws.driven = driven;
+    Some(outcome)
 }
 
 /// The step loop from `sys.t0` to `t1`; `x` holds the states reached.
@@ -247,7 +287,6 @@ fn steps<M: Model, const N: usize>(
     atol: &Vector<N>,
     first_step: f64,
     ws: &mut Workspace,
-    driven: &[(usize, usize)],
 ) -> Result<StepReport, String> {
     let t0 = sys.t0;
     let span = t1 - t0;
@@ -283,11 +322,9 @@ fn steps<M: Model, const N: usize>(
                 let (entries, cols) = (&ws.jacobian.data[..N * ws.jacobian.cols], ws.jacobian.cols);
                 let jac = SMatrix::<f64, N, N>::from_fn(|r, c| entries[r * cols + c]);
                 let mut dfdt = Vector::<N>::zeros();
-                for &(k, col) in driven {
-                    let p = &sys.inputs[k];
-                    let u = p.at(t - t0);
-                    if clamp_to_range::<M>(p.vr, u) == u {
-                        let rate = p.rate_at(t - t0);
+                for d in sys.driven {
+                    if let (Some(col), (_, true)) = (d.column, d.at(t - t0)) {
+                        let rate = d.input.rate_at(t - t0);
                         for r in 0..N {
                             dfdt[r] += entries[r * cols + col] * rate;
                         }

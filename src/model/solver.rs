@@ -165,6 +165,29 @@ impl InputPolynomial {
         let [d1, d2, d3] = self.derivatives;
         d1 + s * (d2 + 0.5 * s * d3)
     }
+
+    /// Its smallest and largest value over `0 <= s <= span`: at the ends or where its slope
+    /// `d1 + d2 s + d3 s^2 / 2` vanishes.
+    pub fn extremes(&self, span: f64) -> (f64, f64) {
+        let [d1, d2, d3] = self.derivatives;
+        let (a, b, c) = (d3 / 2.0, d2, d1);
+        let mut at = [0.0, span, 0.0, 0.0];
+        if a != 0.0 {
+            let disc = b * b - 4.0 * a * c;
+            if disc >= 0.0 {
+                at[2] = (-b + disc.sqrt()) / (2.0 * a);
+                at[3] = (-b - disc.sqrt()) / (2.0 * a);
+            }
+        } else if b != 0.0 {
+            at[2] = -c / b;
+        }
+        at.iter()
+            .filter(|s| (0.0..=span).contains(*s))
+            .map(|&s| self.at(s))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), u| {
+                (lo.min(u), hi.max(u))
+            })
+    }
 }
 
 /// Sets each input of `inputs` to its polynomial `since_start` seconds after the step's start,
