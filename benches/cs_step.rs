@@ -12,6 +12,10 @@
 //!   flexion by a cycloid, hip actuator force changed every step) and the leg configuration
 //!   (ankle driven, knee and hip free, held by PD torques computed from the outputs every step).
 //!
+//! - per model, each integrator on the Rust model, and diffsol's ESDIRK34 with its problem and
+//!   solver built once and kept across communication steps (the FMU's diffsol path rebuilds
+//!   them at every step).
+//!
 //! Before the timings it prints the internal integrator steps per communication step.
 //! Run: `cargo bench --bench cs_step`.
 
@@ -584,7 +588,143 @@ fn method_group<M: Model>(
             })
         });
     }
+    diffsol_kept(&mut group, name, proto, inputs, probe);
     group.finish();
+}
+
+/// diffsol's ESDIRK34 with its problem and solver built once and kept across communication
+/// steps (what the fast-stepping issue asked to measure before writing RODAS4; the FMU path
+/// builds them afresh at every step): between steps the inputs change on the shared model, the
+/// derivative the solver keeps for its explicit first stage is refreshed and the stop time set
+/// at the next communication point. Same local tolerance as the ESDIRK34 row.
+fn diffsol_kept<M: Model>(
+    group: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>,
+    name: &str,
+    proto: &M,
+    inputs: impl Fn(&mut M, f64) + Copy,
+    probe: impl Fn(&M) -> f64,
+) {
+    use diffsol::{
+        NalgebraLU, NalgebraMat, OdeBuilder, OdeSolverConfig, OdeSolverMethod, OdeSolverStopReason,
+        Vector as _,
+    };
+    use std::cell::{Cell, RefCell};
+    let n = M::N_STATES;
+    let mut start = proto.clone();
+    start.initialize(0.0).unwrap();
+    let mut x0 = vec![0.0; n];
+    start.get_states(&mut x0);
+    let rtol = instance_tolerance(Method::Esdirk34, DEFAULT_TOLERANCE);
+    let atol: Vec<f64> = M::STATE_VRS
+        .iter()
+        .map(|&vr| rtol * M::VARIABLES[vr as usize].nominal_or_one())
+        .collect();
+    let (rows, cols) = solver::jacobian_shape::<M>();
+    // The model (inputs set on it between steps), its Jacobian and the point it was taken at.
+    let shared = RefCell::new((start, Jacobian::zeros(rows, cols), f64::NAN, vec![0.0; n]));
+    let f_evals = Cell::new(0usize);
+    let rhs = |x: &[f64], _p: &[f64], t: f64, y: &mut [f64]| {
+        let mut s = shared.borrow_mut();
+        s.0.set_states(x);
+        s.0.derivatives(t, y);
+        f_evals.set(f_evals.get() + 1);
+    };
+    let jac_v = |x: &[f64], _p: &[f64], t: f64, v: &[f64], y: &mut [f64]| {
+        let mut guard = shared.borrow_mut();
+        let (m, jac, at_t, at_x) = &mut *guard;
+        if *at_t != t || at_x.as_slice() != x {
+            m.set_states(x);
+            m.state_jacobian(t, jac);
+            at_x.copy_from_slice(x);
+            *at_t = t;
+        }
+        for (i, yi) in y.iter_mut().enumerate() {
+            *yi = (0..n).map(|j| jac.get(i, j) * v[j]).sum();
+        }
+    };
+    let init = x0.clone();
+    let problem = OdeBuilder::<NalgebraMat<f64>>::new()
+        .t0(0.0)
+        .h0(1e-5)
+        .rtol(rtol)
+        .atol(atol)
+        .rhs_implicit(rhs, jac_v)
+        .init(move |_p, _t, y| y.copy_from_slice(&init), n)
+        .build()
+        .unwrap();
+    let mut ode = problem.esdirk34::<NalgebraLU<f64>>().unwrap();
+    // The step limit counts over the solver's life, which here is the whole run.
+    *ode.config_mut().as_base_mut().maximum_number_timesteps = usize::MAX;
+    let mut dy = vec![0.0; n];
+    let internal_steps = Cell::new(0usize);
+    let mut step = |t: f64| -> f64 {
+        {
+            let mut s = shared.borrow_mut();
+            inputs(&mut s.0, t);
+            // The inputs jumped: the kept derivative at the step's start is stale.
+            let y = ode.state().y.clone_as_vec();
+            s.0.set_states(&y);
+            s.0.derivatives(t, &mut dy);
+            s.2 = f64::NAN;
+        }
+        let state = ode.state_mut();
+        for (i, d) in dy.iter().enumerate() {
+            state.dy[i] = *d;
+        }
+        ode.set_stop_time(t + H).unwrap();
+        loop {
+            internal_steps.set(internal_steps.get() + 1);
+            if matches!(ode.step().unwrap(), OdeSolverStopReason::TstopReached) {
+                break;
+            }
+        }
+        let mut s = shared.borrow_mut();
+        let y = ode.state().y.clone_as_vec();
+        s.0.set_states(&y);
+        probe(&s.0)
+    };
+    let steps_before = 1000;
+    let mut kept_probe = 0.0;
+    for i in 0..steps_before {
+        kept_probe = step(i as f64 * H);
+    }
+    // The same 1 s by the FMU's own path at a tight tolerance, to show the kept solver is right.
+    let mut reference = proto.clone();
+    reference.initialize(0.0).unwrap();
+    let (mut ws, mut first) = (solver::Workspace::new::<M>(), 0.0);
+    for i in 0..steps_before {
+        let t = i as f64 * H;
+        inputs(&mut reference, t);
+        let r = solver::integrate_in(
+            Method::Rodas4,
+            &mut reference,
+            t,
+            t + H,
+            1e-12,
+            first,
+            &[],
+            &mut ws,
+        )
+        .unwrap();
+        first = r.last_step;
+    }
+    let taken = internal_steps.get();
+    println!(
+        "{name} with Esdirk34, problem and solver kept: {:.2} internal steps, {:.1} derivative \
+         evaluations per 1 ms step (first 1 s); probe at 1 s {kept_probe:.9e} (RODAS4 at 1e-12: \
+         {:.9e})",
+        taken as f64 / steps_before as f64,
+        f_evals.get() as f64 / steps_before as f64,
+        probe(&reference)
+    );
+    let mut t = steps_before as f64 * H;
+    group.bench_function("Esdirk34_kept", |b| {
+        b.iter(|| {
+            let y = step(t);
+            t += H;
+            black_box(y)
+        })
+    });
 }
 
 criterion_group!(benches, bench);
