@@ -8,8 +8,12 @@
 //!
 //! The reference is RODAS4 at local tolerance 1e-14. That it has converged is checked against
 //! itself at 1e-13 (within 1e-11 of the range), that it is not RODAS4 agreeing with itself
-//! against diffsol's BDF at 1e-12 (an independent multistep method, itself good to a few 1e-9
-//! of the range on the PID and the motor and 2e-8 on the cylinder). Run with `-- --nocapture` to see the
+//! against diffsol's BDF at 1e-14 (an independent multistep method): within 1e-9 of the range
+//! (measured worst 8.3e-10, the cylinder with input slopes at H = 1e-2 s; the PID and the motor
+//! within 2.3e-11). BDF converges onto the reference as its tolerance tightens (the cylinder at
+//! H = 1e-2 s with slopes: 3.2e-8 at 1e-12, 4.6e-9 at 1e-13, 8.3e-10 at 1e-14, no plateau), so
+//! the disagreement left is BDF's own error, and the 1e-9 checks below compare against a
+//! reference that two methods agree on to better than 1e-9. Run with `-- --nocapture` to see the
 //! measured error-to-tolerance ratios behind `Method::tolerance_factor`
 //! (`GLOBAL_ERROR_METHOD=esdirk34|bdf|rodas4` measures another method, `GLOBAL_ERROR_DETAIL=1`
 //! prints every state's error, `GLOBAL_ERROR_REPORT_ONLY=1` reports without failing).
@@ -24,10 +28,11 @@ use pneumatic_motor::PneumaticMotor as Pm;
 const STEPS: [f64; 3] = [1e-4, 1e-3, 1e-2];
 /// Local relative tolerance of the RODAS4 reference.
 const REFERENCE_RTOL: f64 = 1e-14;
-/// How far (fraction of each state's range) the reference may be from diffsol's BDF at 1e-12:
-/// BDF's own error, measured worst 2.1e-8 (the cylinder at H = 1e-3 s with input slopes); the
-/// PID and the motor agree to 1e-9 and better.
-const REFERENCE_AGREEMENT: f64 = 5e-8;
+/// Local relative tolerance of the independent check of the reference (diffsol's BDF).
+const INDEPENDENT_RTOL: f64 = 1e-14;
+/// How far (fraction of each state's range) the reference may be from the independent check:
+/// measured worst 8.3e-10 (the cylinder with input slopes at H = 1e-2 s).
+const REFERENCE_AGREEMENT: f64 = 1e-9;
 /// How far the reference may move when its local tolerance is 10 times looser: it has converged
 /// far below the 1e-9 the tests ask of the FMU's path.
 const REFERENCE_CONVERGED: f64 = 1e-11;
@@ -117,13 +122,13 @@ fn check_within<M: Model>(
         });
         let converged = worst(&looser, &reference, name);
         let bdf = run(model.clone(), h, t_end, &inputs, |m, t0, t1, _, d| {
-            integrate_driven(Method::Bdf, m, t0, t1, 1e-12, 0.0, d)
+            integrate_driven(Method::Bdf, m, t0, t1, INDEPENDENT_RTOL, 0.0, d)
                 .unwrap()
                 .last_step
         });
         let agreement = worst(&bdf, &reference, name);
         println!(
-            "{name} H {h:e}: reference vs BDF 1e-12 {agreement:.1e}, vs itself at 10x the \
+            "{name} H {h:e}: reference vs BDF {INDEPENDENT_RTOL:e} {agreement:.1e}, vs itself at 10x the \
              tolerance {converged:.1e} of range"
         );
         assert!(

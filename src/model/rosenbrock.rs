@@ -11,9 +11,11 @@
 //! ```
 //!
 //! and, the method being stiffly accurate, `x_new = x + sum_j a_6j k_j + k_6` with the error
-//! estimate `k_6`. One accepted step costs 6 derivative evaluations, one Jacobian and one LU
-//! factorization; a rejected one 5 evaluations and one LU (the derivatives and Jacobian at the
-//! step's start are kept). The step size follows Hairer and Wanner's controller with
+//! estimate `k_6`. One accepted step costs 6 derivative evaluations (the first together with
+//! the Jacobian, [`super::Model::derivatives_and_state_jacobian`]) and one LU factorization; a
+//! rejected one 5 evaluations and one LU (the derivatives and Jacobian at the step's start are
+//! kept). Driven inputs are clamped to their ranges only in intervals where their polynomials
+//! come near a bound. The step size follows Hairer and Wanner's controller with
 //! Gustafsson's predictive correction (their section IV.8), `err^(1/4)` taken as two square
 //! roots. Errors are measured in the RMS norm of `k_6 / (atol_i + rtol max(|x_i|, |x_new_i|))`
 //! with `atol_i = rtol * nominal_i`, the rule of the diffsol path.
