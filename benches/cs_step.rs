@@ -34,50 +34,11 @@ use hydraulic_cylinder::HydraulicCylinder as Cyl;
 use pid_controller::PidController as Pid;
 use pneumatic_motor::PneumaticMotor as Pm;
 
+#[path = "../tests/common/motions.rs"]
+mod motions;
+use motions::{motion, motion_rates, pneumatic_motion, setpoint, setpoint_rate};
+
 const H: f64 = 1e-3;
-
-fn setpoint(t: f64) -> f64 {
-    (2.0 * std::f64::consts::PI * t).sin()
-}
-
-/// Valve command, rod position and velocity of a typical valve-driven motion at time t.
-fn motion(t: f64) -> [f64; 3] {
-    let w = 2.0 * std::f64::consts::PI;
-    [
-        0.5 * (2.0 * w * t).sin(),
-        0.025 + 0.01 * (w * t).sin(),
-        0.01 * w * (w * t).cos(),
-    ]
-}
-
-/// Time derivatives of [`motion`] (what a master that extrapolates hands over by
-/// `fmi2SetRealInputDerivatives`).
-fn motion_rates(t: f64) -> [f64; 3] {
-    let w = 2.0 * std::f64::consts::PI;
-    [
-        w * (2.0 * w * t).cos(),
-        0.01 * w * (w * t).cos(),
-        -0.01 * w * w * (w * t).sin(),
-    ]
-}
-
-/// Time derivative of [`setpoint`].
-fn setpoint_rate(t: f64) -> f64 {
-    2.0 * std::f64::consts::PI * (2.0 * std::f64::consts::PI * t).cos()
-}
-
-/// Valve voltages and output-shaft angle and speed of the pneumatic motor at time t: valves
-/// modulating in opposition, the output swinging 0.5 rad at 0.5 Hz (peak 1.6 rad/s).
-fn pneumatic_motion(t: f64) -> [f64; 4] {
-    let w = 2.0 * std::f64::consts::PI;
-    let s = (w * t).sin();
-    [
-        5.0 + 4.0 * s,
-        5.0 - 4.0 * s,
-        0.5 * (0.5 * w * t).sin(),
-        0.25 * w * (0.5 * w * t).cos(),
-    ]
-}
 
 /// A CS instance of M after initialization, with `params` set.
 unsafe fn instance<M: Model>(log: &LogSink, params: &[(u32, f64)]) -> fmi2Component {
@@ -596,7 +557,8 @@ fn method_group<M: Model>(
 /// steps (what the fast-stepping issue asked to measure before writing RODAS4; the FMU path
 /// builds them afresh at every step): between steps the inputs change on the shared model, the
 /// derivative the solver keeps for its explicit first stage is refreshed and the stop time set
-/// at the next communication point. Same local tolerance as the ESDIRK34 row.
+/// at the next communication point. Same local tolerance as the ESDIRK34 row; after 1 s its
+/// probe must be within 1e-6 (relative) of RODAS4's at 1e-12.
 fn diffsol_kept<M: Model>(
     group: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>,
     name: &str,
@@ -665,6 +627,7 @@ fn diffsol_kept<M: Model>(
             let y = ode.state().y.clone_as_vec();
             s.0.set_states(&y);
             s.0.derivatives(t, &mut dy);
+            f_evals.set(f_evals.get() + 1);
             s.2 = f64::NAN;
         }
         let state = ode.state_mut();
@@ -709,13 +672,17 @@ fn diffsol_kept<M: Model>(
         first = r.last_step;
     }
     let taken = internal_steps.get();
+    let (kept, tight) = (kept_probe, probe(&reference));
+    assert!(
+        (kept - tight).abs() <= 1e-6 * tight.abs().max(1e-300),
+        "{name}: diffsol kept ends at {kept}, RODAS4 at 1e-12 at {tight}"
+    );
     println!(
         "{name} with Esdirk34, problem and solver kept: {:.2} internal steps, {:.1} derivative \
          evaluations per 1 ms step (first 1 s); probe at 1 s {kept_probe:.9e} (RODAS4 at 1e-12: \
-         {:.9e})",
+         {tight:.9e})",
         taken as f64 / steps_before as f64,
         f_evals.get() as f64 / steps_before as f64,
-        probe(&reference)
     );
     let mut t = steps_before as f64 * H;
     group.bench_function("Esdirk34_kept", |b| {

@@ -8,7 +8,7 @@
 //!
 //! The reference is RODAS4 at local tolerance 1e-14. That it has converged is checked against
 //! itself at 1e-13 (within 1e-11 of the range), that it is not RODAS4 agreeing with itself
-//! against diffsol's BDF at 1e-14 (an independent multistep method): within 1e-9 of the range
+//! against diffsol's BDF at 1e-14 (an independent multistep method): within 2e-9 of the range
 //! (measured worst 8.3e-10, the cylinder with input slopes at H = 1e-2 s; the PID and the motor
 //! within 2.3e-11). BDF converges onto the reference as its tolerance tightens (the cylinder at
 //! H = 1e-2 s with slopes: 3.2e-8 at 1e-12, 4.6e-9 at 1e-13, 8.3e-10 at 1e-14, no plateau), so
@@ -25,14 +25,20 @@ use hydraulic_cylinder::HydraulicCylinder as Cyl;
 use pid_controller::PidController as Pid;
 use pneumatic_motor::PneumaticMotor as Pm;
 
+#[path = "common/motions.rs"]
+#[allow(dead_code)]
+mod motions;
+use motions::{motion, motion_rates, pneumatic_motion, setpoint};
+
 const STEPS: [f64; 3] = [1e-4, 1e-3, 1e-2];
 /// Local relative tolerance of the RODAS4 reference.
 const REFERENCE_RTOL: f64 = 1e-14;
 /// Local relative tolerance of the independent check of the reference (diffsol's BDF).
 const INDEPENDENT_RTOL: f64 = 1e-14;
 /// How far (fraction of each state's range) the reference may be from the independent check:
-/// measured worst 8.3e-10 (the cylinder with input slopes at H = 1e-2 s).
-const REFERENCE_AGREEMENT: f64 = 1e-9;
+/// measured worst 8.3e-10 (the cylinder with input slopes at H = 1e-2 s), allowed 2e-9 for
+/// another platform's libm.
+const REFERENCE_AGREEMENT: f64 = 2e-9;
 /// How far the reference may move when its local tolerance is 10 times looser: it has converged
 /// far below the 1e-9 the tests ask of the FMU's path.
 const REFERENCE_CONVERGED: f64 = 1e-11;
@@ -220,19 +226,9 @@ fn pid_case_c_saturated_pi() {
 fn pid_bench_setpoint_sine() {
     let m = pid(&[(Pid::VR_Y_MAX, 1e6), (Pid::VR_K, 2.0)]);
     check("PID sine", m, 1.0, |m, t| {
-        m.u_s = (2.0 * std::f64::consts::PI * t).sin();
+        m.u_s = setpoint(t);
         m.u_m = 0.1;
     });
-}
-
-/// Valve command, rod position and velocity of the bench's valve-driven motion.
-fn motion(t: f64) -> [f64; 3] {
-    let w = 2.0 * std::f64::consts::PI;
-    [
-        0.5 * (2.0 * w * t).sin(),
-        0.025 + 0.01 * (w * t).sin(),
-        0.01 * w * (w * t).cos(),
-    ]
 }
 
 #[test]
@@ -240,19 +236,6 @@ fn cylinder_valve_driven_motion() {
     check("Cylinder motion", Cyl::default(), 0.5, |m, t| {
         [m.u, m.x, m.v] = motion(t);
     });
-}
-
-/// Valve voltages and output-shaft angle and speed of the bench's pneumatic motion: valves
-/// modulating in opposition, the output swinging 0.5 rad at 0.5 Hz.
-fn pneumatic_motion(t: f64) -> [f64; 4] {
-    let w = 2.0 * std::f64::consts::PI;
-    let s = (w * t).sin();
-    [
-        5.0 + 4.0 * s,
-        5.0 - 4.0 * s,
-        0.5 * (0.5 * w * t).sin(),
-        0.25 * w * (0.5 * w * t).cos(),
-    ]
 }
 
 /// Beyond the cases: the pneumatic motor, whose efficiency blend switches with the sign
@@ -286,16 +269,6 @@ fn pneumatic_motor_valves_modulating() {
         inputs,
         &[(1e-6, 1.0), (1e-9, 1.0)],
     );
-}
-
-/// Rates of the bench's valve-driven motion (valve command, rod position, rod velocity).
-fn motion_rates(t: f64) -> [f64; 3] {
-    let w = 2.0 * std::f64::consts::PI;
-    [
-        w * (2.0 * w * t).cos(),
-        0.01 * w * (w * t).cos(),
-        -0.01 * w * w * (w * t).sin(),
-    ]
 }
 
 /// The same motion with the inputs given as (value, slope) at each communication point, as a

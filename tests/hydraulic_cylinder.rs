@@ -258,24 +258,29 @@ fn bulk_modulus_table_with_half_a_percent_of_air() {
 
 #[test]
 fn exp_small_agrees_with_libm() {
-    // Within 2 ulps of libm's exp over its series range, equal to it beyond (a million points
-    // across [-0.1, 0.1], the edges of the series range included).
+    // Within 2 ulps of libm's exp over its series range (counted in units in the last place,
+    // the compression side x < 0 included), equal to it beyond: a million points across
+    // [-0.1, 0.1] and the series range's edges.
+    let ulps = |a: f64, b: f64| (a.to_bits() as i64 - b.to_bits() as i64).unsigned_abs();
+    let edge = 0.0625f64;
+    let below_edge = f64::from_bits(edge.to_bits() - 1);
     let n = 1_000_000;
-    let mut worst: f64 = 0.0;
-    for i in 0..=n {
-        let x = -0.1 + 0.2 * i as f64 / n as f64;
+    let points = (0..=n).map(|i| -0.1 + 0.2 * i as f64 / n as f64).chain([
+        edge,
+        -edge,
+        below_edge,
+        -below_edge,
+        0.0,
+    ]);
+    let mut worst = 0;
+    for x in points {
         let (ours, libm) = (exp_small(x), x.exp());
-        let e = (ours - libm).abs() / libm;
-        if x.abs() > 0.0625 {
+        if x.abs() > edge {
             assert_eq!(ours, libm, "beyond the series at x = {x}");
         }
-        worst = worst.max(e);
+        worst = worst.max(ulps(ours, libm));
     }
-    for x in [0.0625, -0.0625, 0.0625f64.next_down(), 0.0] {
-        let e = (exp_small(x) - x.exp()).abs() / x.exp();
-        worst = worst.max(e);
-    }
-    assert!(worst <= 2.0 * f64::EPSILON, "worst {worst:e} relative");
+    assert!(worst <= 2, "worst {worst} ulps off libm");
 }
 
 #[test]

@@ -336,6 +336,10 @@ fn input_polynomial_extremes_match_a_dense_scan() {
         (0.0, [2.0, -800.0, 0.0]),
         (0.7, [0.0, 0.0, 0.0]),
         (0.1, [0.0, 0.0, 3e4]),
+        // A tiny d3 next to d1, d2: the turning point at s = 1e-3 (a dip of 5e-7) is lost to
+        // cancellation in the textbook root formula.
+        (1e-7, [-1e-3, 1.0, 2e-20]),
+        (1e-7, [1e-3, -1.0, -2e-20]),
     ];
     for (value, derivatives) in cases {
         let p = InputPolynomial {

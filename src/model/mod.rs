@@ -318,15 +318,21 @@ pub trait Model:
 
     /// The rows of [`Model::jacobian`] that belong to the state derivatives, over all their
     /// columns (states and inputs: with driven inputs the integrator reads `df/du`), which is
-    /// all the integrator reads (once per internal step); the output rows of `jac` may be left
-    /// as they were. A model whose output rows cost much overrides this; by default the whole Jacobian.
+    /// all the integrator reads (once per internal step, through
+    /// [`Model::derivatives_and_state_jacobian`]); the output rows of `jac` may be left as they
+    /// were. Its answer at the first call decides whether a co-simulation step runs on the fast
+    /// RODAS4 path. A model whose output rows cost much overrides this; by default the whole
+    /// Jacobian.
     fn state_jacobian(&self, time: f64, jac: &mut Jacobian) -> bool {
         self.jacobian(time, jac)
     }
 
     /// [`Model::derivatives`] into `dx` and [`Model::state_jacobian`] into `jac` at once, as the
-    /// integrator needs them at the start of every internal step. A model that gets both from
-    /// one evaluation overrides this (the results must equal the two separate calls).
+    /// integrator needs them at the start of every internal step; returns what
+    /// `state_jacobian` returns. A model that gets both from one evaluation overrides this (the
+    /// results must equal the two separate calls, `tests/state_jacobian.rs`); it is called only
+    /// for models whose `state_jacobian` returns `true`, so an override alone does not give a
+    /// model the fast path.
     fn derivatives_and_state_jacobian(
         &self,
         time: f64,

@@ -14,8 +14,7 @@
 //! estimate `k_6`. One accepted step costs 6 derivative evaluations (the first together with
 //! the Jacobian, [`super::Model::derivatives_and_state_jacobian`]) and one LU factorization; a
 //! rejected one 5 evaluations and one LU (the derivatives and Jacobian at the step's start are
-//! kept). Driven inputs are clamped to their ranges only in intervals where their polynomials
-//! come near a bound. The step size follows Hairer and Wanner's controller with
+//! kept). The step size follows Hairer and Wanner's controller with
 //! Gustafsson's predictive correction (their section IV.8), `err^(1/4)` taken as two square
 //! roots. Errors are measured in the RMS norm of `k_6 / (atol_i + rtol max(|x_i|, |x_new_i|))`
 //! with `atol_i = rtol * nominal_i`, the rule of the diffsol path.
@@ -105,8 +104,7 @@ struct Driven {
     input: InputPolynomial,
     /// Its column in the Jacobian, if it is one of the model's Real inputs.
     column: Option<usize>,
-    /// Its declared range `(min, max)` when the polynomial comes near or beyond it within the
-    /// interval; `None` when no value needs clamping.
+    /// Its declared range `(min, max)`; `None` for an input without bounds (nothing to clamp).
     range: Option<(f64, f64)>,
 }
 
@@ -206,8 +204,12 @@ impl<M: Model> System<'_, M> {
     ) -> Vector<N> {
         self.set(t, x);
         let mut dx = Vector::<N>::zeros();
-        self.model
+        let analytic = self
+            .model
             .derivatives_and_state_jacobian(t, dx.as_mut_slice(), jac);
+        // The fast path runs only for models whose `state_jacobian` said yes at the first call,
+        // and the answer may not change (`Model::jacobian`).
+        debug_assert!(analytic, "derivatives_and_state_jacobian gave no Jacobian");
         self.f_evals += 1;
         dx
     }
@@ -233,18 +235,16 @@ fn run<M: Model, const N: usize>(
     driven.clear();
     for p in inputs {
         let v = &M::VARIABLES[p.vr as usize];
-        let (lo, hi) = (
-            v.min.unwrap_or(f64::NEG_INFINITY),
-            v.max.unwrap_or(f64::INFINITY),
-        );
-        // Clamped where the polynomial comes within a hair of the range (the stages' times may
-        // pass the interval's end by an ulp).
-        let (lowest, highest) = p.extremes(t1 - t0);
-        let margin = 1e-9 * (1.0 + lowest.abs().max(highest.abs()));
+        let bounded = v.min.is_some() || v.max.is_some();
         driven.push(Driven {
             input: *p,
             column: ws.inputs.iter().position(|&vr| vr == p.vr).map(|c| N + c),
-            range: (lowest - margin < lo || highest + margin > hi).then_some((lo, hi)),
+            range: bounded.then(|| {
+                (
+                    v.min.unwrap_or(f64::NEG_INFINITY),
+                    v.max.unwrap_or(f64::INFINITY),
+                )
+            }),
         });
     }
     let atol =

@@ -172,13 +172,16 @@ impl InputPolynomial {
         let [d1, d2, d3] = self.derivatives;
         let (a, b, c) = (d3 / 2.0, d2, d1);
         let mut at = [0.0, span, 0.0, 0.0];
-        if a != 0.0 {
-            let disc = b * b - 4.0 * a * c;
-            if disc >= 0.0 {
-                at[2] = (-b + disc.sqrt()) / (2.0 * a);
-                at[3] = (-b - disc.sqrt()) / (2.0 * a);
+        let disc = b * b - 4.0 * a * c;
+        if a != 0.0 && disc >= 0.0 {
+            // The roots without cancellation: q = -(b + sign(b) sqrt(disc)) / 2, roots q/a and
+            // c/q (the textbook form loses the small root when a is tiny).
+            let q = -0.5 * (b + b.signum() * disc.sqrt());
+            at[2] = q / a;
+            if q != 0.0 {
+                at[3] = c / q;
             }
-        } else if b != 0.0 {
+        } else if a == 0.0 && b != 0.0 {
             at[2] = -c / b;
         }
         at.iter()

@@ -1,0 +1,51 @@
+//! The input histories the benchmark (`benches/cs_step.rs`) times and the global-error test
+//! (`tests/global_error.rs`) checks, kept in one place so that both see the same motion.
+//! Included by path (`#[path]`), not through `common/mod.rs`.
+
+use std::f64::consts::PI;
+
+/// The PID's setpoint: a 1 Hz sine of amplitude 1.
+pub fn setpoint(t: f64) -> f64 {
+    (2.0 * PI * t).sin()
+}
+
+/// Time derivative of [`setpoint`].
+pub fn setpoint_rate(t: f64) -> f64 {
+    2.0 * PI * (2.0 * PI * t).cos()
+}
+
+/// The cylinder's valve-driven motion at time `t` [s]: valve command [1] (0.5 amplitude at
+/// 2 Hz), rod position [m] (25 mm +- 10 mm at 1 Hz) and the rod velocity [m/s] that goes with it.
+pub fn motion(t: f64) -> [f64; 3] {
+    let w = 2.0 * PI;
+    [
+        0.5 * (2.0 * w * t).sin(),
+        0.025 + 0.01 * (w * t).sin(),
+        0.01 * w * (w * t).cos(),
+    ]
+}
+
+/// Time derivatives of [`motion`] (what a master that extrapolates hands over by
+/// `fmi2SetRealInputDerivatives`).
+pub fn motion_rates(t: f64) -> [f64; 3] {
+    let w = 2.0 * PI;
+    [
+        w * (2.0 * w * t).cos(),
+        0.01 * w * (w * t).cos(),
+        -0.01 * w * w * (w * t).sin(),
+    ]
+}
+
+/// The pneumatic motor's motion at time `t` [s]: valve voltages [V] modulating in opposition
+/// (5 +- 4 V at 1 Hz), the output shaft's angle [rad] swinging 0.5 rad at 0.5 Hz and its speed
+/// [rad/s] (peak 1.6 rad/s).
+pub fn pneumatic_motion(t: f64) -> [f64; 4] {
+    let w = 2.0 * PI;
+    let s = (w * t).sin();
+    [
+        5.0 + 4.0 * s,
+        5.0 - 4.0 * s,
+        0.5 * (0.5 * w * t).sin(),
+        0.25 * w * (0.5 * w * t).cos(),
+    ]
+}
