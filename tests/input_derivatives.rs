@@ -322,9 +322,10 @@ fn the_fast_path_integrates_a_ramp_driven_quadrature_exactly() {
     assert_eq!(m.u_s, a * t1, "the input holds its end value");
 }
 
-/// `InputPolynomial::extremes` (which decides whether the stages clamp a driven input) against
-/// a dense scan of the cubic: a cubic with both turning points inside, one with a turning point
-/// beyond the span, a ramp, a parabola and a constant; exact to 1e-12 of the values' scale.
+/// `InputPolynomial::extremes` (behind the adapter's warning that a driven input left its
+/// range) against a dense scan of the cubic: a cubic with both turning points inside, one with
+/// a turning point beyond the span, a ramp, a parabola, a constant and two near-degenerate
+/// cubics (tiny d3); exact to 1e-12 of the values' scale.
 #[test]
 fn input_polynomial_extremes_match_a_dense_scan() {
     let span = 1e-2;
