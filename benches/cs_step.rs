@@ -36,7 +36,7 @@ use pneumatic_motor::PneumaticMotor as Pm;
 
 #[path = "../tests/common/motions.rs"]
 mod motions;
-use motions::{motion, motion_rates, pneumatic_motion, setpoint, setpoint_rate};
+use motions::{motion, motion_rates, pneumatic_motion, ramps, setpoint, setpoint_rate};
 
 const H: f64 = 1e-3;
 
@@ -223,23 +223,11 @@ fn bench_floor<M: Model>(
     });
 }
 
-/// Times set inputs + `fmi2DoStep` + get one output through the C function pointers of M.
-fn bench_c_abi<M: Model, const N: usize>(
-    group: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>,
-    name: &str,
-    log: &LogSink,
-    params: &[(u32, f64)],
-    inputs: [u32; N],
-    values: impl Fn(f64) -> [f64; N],
-    output: u32,
-) {
-    bench_c_abi_driven::<M, N>(group, name, log, params, inputs, values, None, output);
-}
-
-/// [`bench_c_abi`], with the inputs' first derivatives `rates(t)` also set
-/// (`fmi2SetRealInputDerivatives`, order 1) before each step when given.
+/// Times set inputs + `fmi2DoStep` + get one output through the C function pointers of M; with
+/// `rates`, the inputs' first derivatives `rates(t)` are set too (`fmi2SetRealInputDerivatives`,
+/// order 1) before each step.
 #[allow(clippy::too_many_arguments)]
-fn bench_c_abi_driven<M: Model, const N: usize>(
+fn bench_c_abi<M: Model, const N: usize>(
     group: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>,
     name: &str,
     log: &LogSink,
@@ -297,29 +285,18 @@ fn bench(c: &mut Criterion) {
         work(Cyl::INTEGRATOR, Cyl::default(), cyl_inputs)
     );
     let cyl_slopes = |t: f64| {
-        let (u, r) = (motion(t), motion_rates(t));
-        [Cyl::VR_U, Cyl::VR_X, Cyl::VR_V]
-            .iter()
-            .enumerate()
-            .map(|(i, &vr)| solver::InputPolynomial {
-                vr,
-                value: u[i],
-                derivatives: [r[i], 0.0, 0.0],
-            })
-            .collect()
+        ramps(
+            &[Cyl::VR_U, Cyl::VR_X, Cyl::VR_V],
+            &motion(t),
+            &motion_rates(t),
+        )
     };
     println!(
         "HydraulicCylinder with input slopes ({:?}): {}",
         Cyl::INTEGRATOR,
         work_driven(Cyl::INTEGRATOR, Cyl::default(), cyl_inputs, cyl_slopes)
     );
-    let pid_slopes = |t: f64| {
-        vec![solver::InputPolynomial {
-            vr: Pid::VR_U_S,
-            value: setpoint(t),
-            derivatives: [setpoint_rate(t), 0.0, 0.0],
-        }]
-    };
+    let pid_slopes = |t: f64| ramps(&[Pid::VR_U_S], &[setpoint(t)], &[setpoint_rate(t)]);
     println!(
         "PidController with input slopes ({:?}): {}",
         Pid::INTEGRATOR,
@@ -388,6 +365,7 @@ fn bench(c: &mut Criterion) {
         &[(Pid::VR_Y_MAX, 1e6), (Pid::VR_K, 2.0)],
         [Pid::VR_U_S, Pid::VR_U_M],
         |t| [setpoint(t), 0.1],
+        None,
         Pid::VR_Y,
     );
     bench_c_abi::<Cyl, 3>(
@@ -397,10 +375,11 @@ fn bench(c: &mut Criterion) {
         &[],
         [Cyl::VR_U, Cyl::VR_X, Cyl::VR_V],
         motion,
+        None,
         Cyl::VR_FORCE,
     );
     let pid_rates = |t: f64| [setpoint_rate(t), 0.0];
-    bench_c_abi_driven::<Pid, 2>(
+    bench_c_abi::<Pid, 2>(
         &mut group,
         "pid_fmi2_c_abi_input_slopes",
         &log,
@@ -410,7 +389,7 @@ fn bench(c: &mut Criterion) {
         Some(&pid_rates),
         Pid::VR_Y,
     );
-    bench_c_abi_driven::<Cyl, 3>(
+    bench_c_abi::<Cyl, 3>(
         &mut group,
         "hydraulic_fmi2_c_abi_input_slopes",
         &log,
@@ -427,6 +406,7 @@ fn bench(c: &mut Criterion) {
         &[],
         [Pm::VR_U_A, Pm::VR_U_B, Pm::VR_THETA_OUT, Pm::VR_OMEGA_OUT],
         pneumatic_motion,
+        None,
         Pm::VR_TAU,
     );
     group.finish();

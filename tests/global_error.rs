@@ -28,7 +28,7 @@ use pneumatic_motor::PneumaticMotor as Pm;
 #[path = "common/motions.rs"]
 #[allow(dead_code)]
 mod motions;
-use motions::{motion, motion_rates, pneumatic_motion, setpoint};
+use motions::{motion, motion_rates, pneumatic_motion, ramps, setpoint};
 
 const STEPS: [f64; 3] = [1e-4, 1e-3, 1e-2];
 /// Local relative tolerance of the RODAS4 reference.
@@ -280,15 +280,7 @@ fn cylinder_valve_driven_motion_with_input_slopes() {
     let inputs = |m: &mut Cyl, t: f64| {
         let (values, rates) = (motion(t), motion_rates(t));
         [m.u, m.x, m.v] = values;
-        [Cyl::VR_U, Cyl::VR_X, Cyl::VR_V]
-            .iter()
-            .zip(values.iter().zip(rates))
-            .map(|(&vr, (&value, rate))| InputPolynomial {
-                vr,
-                value,
-                derivatives: [rate, 0.0, 0.0],
-            })
-            .collect()
+        ramps(&[Cyl::VR_U, Cyl::VR_X, Cyl::VR_V], &values, &rates)
     };
     check_within(
         "Cylinder motion, input slopes",

@@ -322,8 +322,8 @@ pub trait Model:
     /// [`Model::derivatives_and_state_jacobian`]; the diffsol path directly, at each new point
     /// where it wants a Jacobian); the output rows of `jac` may be left as they were. Its answer
     /// at the first call decides whether a co-simulation step runs on the fast RODAS4 path (and
-    /// on the diffsol path, analytic Jacobian or finite differences). A model whose output rows cost much overrides this; by default the whole
-    /// Jacobian.
+    /// on the diffsol path, analytic Jacobian or finite differences). A model whose output rows
+    /// cost much overrides this; by default the whole Jacobian.
     fn state_jacobian(&self, time: f64, jac: &mut Jacobian) -> bool {
         self.jacobian(time, jac)
     }

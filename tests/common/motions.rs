@@ -4,6 +4,21 @@
 
 use std::f64::consts::PI;
 
+use exosim::model::solver::InputPolynomial;
+
+/// The inputs `vrs` as ramps over a step: each its value and slope at the step's start, as a
+/// master hands them over by `fmi2SetRealInputDerivatives` (order 1).
+pub fn ramps(vrs: &[u32], values: &[f64], rates: &[f64]) -> Vec<InputPolynomial> {
+    vrs.iter()
+        .zip(values.iter().zip(rates))
+        .map(|(&vr, (&value, &rate))| InputPolynomial {
+            vr,
+            value,
+            derivatives: [rate, 0.0, 0.0],
+        })
+        .collect()
+}
+
 /// The PID's setpoint: a 1 Hz sine of amplitude 1.
 pub fn setpoint(t: f64) -> f64 {
     (2.0 * PI * t).sin()
