@@ -303,9 +303,20 @@ impl PidController {
         }
     }
 
+    /// `1/T_f` [1/s]: parameters only, so its division stays off the states' dependency chain
+    /// through the integrator's stages.
+    fn inverse_t_filter(&self) -> f64 {
+        1.0 / self.t_filter()
+    }
+
+    /// The derivative filter's input error `(wd*u_s - u_m) - x_d` [1].
+    fn e_d(&self) -> f64 {
+        (self.wd * self.u_s - self.u_m) - self.x_d
+    }
+
     fn v_d(&self) -> f64 {
         if self.with_d() {
-            (self.td / self.t_filter()) * ((self.wd * self.u_s - self.u_m) - self.x_d)
+            self.td * self.inverse_t_filter() * self.e_d()
         } else {
             0.0
         }
@@ -332,7 +343,8 @@ impl PidController {
         let ev = self.eval();
         let i = if self.with_i() { 1.0 } else { 0.0 };
         let d = if self.with_d() { 1.0 } else { 0.0 };
-        let c_d = d * self.td / self.t_filter();
+        let inverse_t_f = self.inverse_t_filter();
+        let c_d = d * self.td * inverse_t_f;
         let ff = if self.with_feed_forward {
             self.k_ff
         } else {
@@ -348,10 +360,11 @@ impl PidController {
         let s = if ev.saturated { 0.0 } else { 1.0 };
         let de = [0.0, 0.0, 1.0, -1.0, 0.0];
         let dxd = [0.0, -1.0, self.wd, -1.0, 0.0];
+        let (track_gain, i_rate, d_rate) =
+            ((s - 1.0) / (self.k * self.ni), i / self.ti, d * inverse_t_f);
         for col in 0..5 {
-            let track = (s - 1.0) * dv[col] / (self.k * self.ni);
-            jac.set(0, col, i * (de[col] + track) / self.ti);
-            jac.set(1, col, d * dxd[col] / self.t_filter());
+            jac.set(0, col, i_rate * (de[col] + track_gain * dv[col]));
+            jac.set(1, col, d_rate * dxd[col]);
             if outputs {
                 jac.set(2, col, s * dv[col]);
                 jac.set(3, col, dv[col]);
@@ -466,12 +479,12 @@ impl Model for PidController {
             } else {
                 0.0
             };
-            ((self.u_s - self.u_m) + windup) / self.ti
+            ((self.u_s - self.u_m) + windup) * (1.0 / self.ti)
         } else {
             0.0
         };
         dx[1] = if self.with_d() {
-            ((self.wd * self.u_s - self.u_m) - self.x_d) / self.t_filter()
+            self.e_d() * self.inverse_t_filter()
         } else {
             0.0
         };
