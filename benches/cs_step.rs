@@ -580,9 +580,7 @@ fn diffsol_kept<M: Model>(
             at_x.copy_from_slice(x);
             *at_t = t;
         }
-        for (i, yi) in y.iter_mut().enumerate() {
-            *yi = (0..n).map(|j| jac.get(i, j) * v[j]).sum();
-        }
+        jac.state_block_times(v, y);
     };
     let init = x0.clone();
     let problem = OdeBuilder::<NalgebraMat<f64>>::new()

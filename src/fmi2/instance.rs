@@ -10,8 +10,8 @@ use super::{
     category_index, interface_hash, variables, DEFAULT_TOLERANCE, LOG_CATEGORIES, LOG_SOLVER,
 };
 use crate::model::{
-    fmt_num, jacobian_fd, real_inputs, real_outputs, solver, Causality, Initial, Jacobian, Model,
-    Variability, Variable, VariableType,
+    clamp_to, fmt_num, jacobian_fd, real_inputs, real_outputs, solver, Causality, Initial,
+    Jacobian, Model, Variability, Variable, VariableType,
 };
 
 /// States of the FMI 2.0 state machine (one bit each, so a function's allowed set is a mask).
@@ -577,9 +577,7 @@ impl<M: Model> Instance<M> {
         value: f64,
     ) -> Result<(f64, Option<f64>), String> {
         if v.causality == Causality::Input && value.is_finite() {
-            let lo = v.min.unwrap_or(f64::NEG_INFINITY);
-            let hi = v.max.unwrap_or(f64::INFINITY);
-            let clamped = value.clamp(lo, hi);
+            let clamped = v.clamp(value);
             return Ok((clamped, (clamped != value).then_some(value)));
         }
         v.check_range(value)
@@ -844,13 +842,13 @@ impl<M: Model> Instance<M> {
                 }
                 for p in driven {
                     let v = &M::VARIABLES[p.vr as usize];
-                    if v.min.is_none() && v.max.is_none() {
+                    let Some((lo, hi)) = v.bounds() else {
                         continue;
-                    }
+                    };
                     let (lowest, highest) = p.extremes(h);
                     let outside = [lowest, highest]
                         .into_iter()
-                        .find(|&u| solver::clamp_to_range::<M>(p.vr, u) != u);
+                        .find(|&u| clamp_to(u, (lo, hi)) != u);
                     if let Some(u) = outside {
                         self.log(
                             fmi2Status::fmi2Warning,
@@ -860,8 +858,8 @@ impl<M: Model> Instance<M> {
                                  fmi2SetRealInputDerivatives reaches {u}, outside its range \
                                  [{}, {}]; it was clamped to the range",
                                 v.name,
-                                fmt_num(v.min.unwrap_or(f64::NEG_INFINITY)),
-                                fmt_num(v.max.unwrap_or(f64::INFINITY))
+                                fmt_num(lo),
+                                fmt_num(hi)
                             ),
                         );
                     }

@@ -164,6 +164,25 @@ impl Variable {
         }
     }
 
+    /// The declared range as `(min, max)`, a bound not declared being infinite; `None` when
+    /// neither is declared.
+    pub fn bounds(&self) -> Option<(f64, f64)> {
+        (self.min.is_some() || self.max.is_some()).then(|| {
+            (
+                self.min.unwrap_or(f64::NEG_INFINITY),
+                self.max.unwrap_or(f64::INFINITY),
+            )
+        })
+    }
+
+    /// `value` limited to the declared range (the one rule for clamping inputs, see
+    /// [`clamp_to`]); unchanged when the variable has no bounds.
+    #[inline]
+    pub fn clamp(&self, value: f64) -> f64 {
+        self.bounds()
+            .map_or(value, |bounds| clamp_to(value, bounds))
+    }
+
     /// The allowed range as text, e.g. `[0, inf)`; `None` when unbounded.
     pub fn range(&self) -> Option<String> {
         match (self.min, self.max) {
@@ -173,6 +192,13 @@ impl Variable {
             (None, None) => None,
         }
     }
+}
+
+/// `value` limited to `[lo, hi]` (`lo <= hi`), the way an FMU clamps an input set out of its
+/// range: a value set from outside, and the stages' values of an input following a polynomial.
+#[inline]
+pub fn clamp_to(value: f64, (lo, hi): (f64, f64)) -> f64 {
+    value.max(lo).min(hi)
 }
 
 /// Formats a number the short way users read it: `4`, `0.5`, `1e-12`, `NaN`, `inf`.
@@ -258,6 +284,24 @@ impl Jacobian {
     /// Sets entry (row, col).
     pub fn set(&mut self, row: usize, col: usize, value: f64) {
         self.data[row * self.cols + col] = value;
+    }
+
+    /// `out = (df/dx) v`: the square state block (the first `v.len()` rows and columns, the
+    /// states') times `v`, as an implicit integrator asks for it.
+    ///
+    /// ```
+    /// # use exosim::model::Jacobian;
+    /// // Two states, one output row, one input column: only the 2 x 2 block is used.
+    /// let jac = Jacobian { rows: 3, cols: 3, data: vec![1.0, 2.0, 9.0, 3.0, 4.0, 9.0, 9.0, 9.0, 9.0] };
+    /// let mut out = [0.0; 2];
+    /// jac.state_block_times(&[1.0, -1.0], &mut out);
+    /// assert_eq!(out, [-1.0, -1.0]);
+    /// ```
+    pub fn state_block_times(&self, v: &[f64], out: &mut [f64]) {
+        let n = v.len();
+        for (row, o) in self.data.chunks_exact(self.cols).zip(&mut out[..n]) {
+            *o = row[..n].iter().zip(v).map(|(a, b)| a * b).sum();
+        }
     }
 }
 

@@ -30,7 +30,7 @@
 use nalgebra::SMatrix;
 
 use super::solver::{set_driven_inputs, InputPolynomial, StepReport, MAX_INTERNAL_STEPS};
-use super::{Jacobian, Model};
+use super::{clamp_to, Jacobian, Model};
 
 /// Largest state count the fast path takes (larger models use diffsol).
 pub const MAX_STATES: usize = 12;
@@ -116,8 +116,8 @@ impl Driven {
         let u = self.input.at(s);
         match self.range {
             None => (u, true),
-            Some((lo, hi)) => {
-                let clamped = u.max(lo).min(hi);
+            Some(bounds) => {
+                let clamped = clamp_to(u, bounds);
                 (clamped, clamped == u)
             }
         }
@@ -234,17 +234,10 @@ fn run<M: Model, const N: usize>(
     let mut driven = std::mem::take(&mut ws.driven);
     driven.clear();
     for p in inputs {
-        let v = &M::VARIABLES[p.vr as usize];
-        let bounded = v.min.is_some() || v.max.is_some();
         driven.push(Driven {
             input: *p,
             column: ws.inputs.iter().position(|&vr| vr == p.vr).map(|c| N + c),
-            range: bounded.then(|| {
-                (
-                    v.min.unwrap_or(f64::NEG_INFINITY),
-                    v.max.unwrap_or(f64::INFINITY),
-                )
-            }),
+            range: M::VARIABLES[p.vr as usize].bounds(),
         });
     }
     let atol =

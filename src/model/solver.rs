@@ -132,10 +132,7 @@ pub fn integrate_with<M: Model>(
 
 /// `value` limited to the declared range of variable `vr` of `M`.
 pub fn clamp_to_range<M: Model>(vr: u32, value: f64) -> f64 {
-    let v = &M::VARIABLES[vr as usize];
-    value
-        .max(v.min.unwrap_or(f64::NEG_INFINITY))
-        .min(v.max.unwrap_or(f64::INFINITY))
+    M::VARIABLES[vr as usize].clamp(value)
 }
 
 /// A Real input given over a step as a cubic in the time `s` since the step's start:
@@ -299,9 +296,7 @@ fn integrate_diffsol<M: Model>(
             at.1.copy_from_slice(x);
             jacobian_evals.set(jacobian_evals.get() + 1);
         }
-        for (i, yi) in y.iter_mut().enumerate() {
-            *yi = (0..n).map(|j| jac.get(i, j) * v[j]).sum();
-        }
+        jac.state_block_times(v, y);
     };
     let problem = OdeProblem {
         x0: &x0,
