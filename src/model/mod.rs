@@ -196,6 +196,8 @@ impl Variable {
 
 /// `value` limited to `[lo, hi]` (`lo <= hi`), the way an FMU clamps an input set out of its
 /// range: a value set from outside, and the stages' values of an input following a polynomial.
+/// A NaN `value` gives `lo` (`f64::max` ignores NaN); the adapter refuses values that are not
+/// finite before it clamps.
 #[inline]
 pub fn clamp_to(value: f64, (lo, hi): (f64, f64)) -> f64 {
     value.max(lo).min(hi)
@@ -287,7 +289,13 @@ impl Jacobian {
     }
 
     /// `out = (df/dx) v`: the square state block (the first `v.len()` rows and columns, the
-    /// states') times `v`, as an implicit integrator asks for it.
+    /// states') times `v`, as an implicit integrator asks for it; `out[v.len()..]` is left as
+    /// it is.
+    ///
+    /// # Panics
+    ///
+    /// When `out` is shorter than `v`, or the Jacobian has no columns or fewer than `v` has
+    /// entries.
     ///
     /// ```
     /// # use exosim::model::Jacobian;
