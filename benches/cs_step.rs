@@ -132,7 +132,8 @@ fn step_with<M: Model>(
     ws: &mut solver::Workspace,
 ) -> solver::StepReport {
     let rtol = instance_tolerance(method, DEFAULT_TOLERANCE);
-    solver::integrate_in(method, model, t, t + H, rtol, first, &[], ws).unwrap()
+    let interval = solver::Interval::new(t, t + H, rtol).first_step(first);
+    solver::integrate_in(method, model, interval, ws).unwrap()
 }
 
 /// Integrator work per communication step, averaged over 1 s of the motion.
@@ -175,8 +176,10 @@ fn work_driven<M: Model>(
     for _ in 0..1000 {
         inputs(&mut model, t);
         let driven = slopes(t);
-        let r = solver::integrate_in(method, &mut model, t, t + H, rtol, first, &driven, &mut ws)
-            .unwrap();
+        let interval = solver::Interval::new(t, t + H, rtol)
+            .first_step(first)
+            .driven(&driven);
+        let r = solver::integrate_in(method, &mut model, interval, &mut ws).unwrap();
         first = r.last_step;
         sum[0] += r.steps;
         sum[1] += r.f_evals;
@@ -636,17 +639,8 @@ fn diffsol_kept<M: Model>(
     for i in 0..steps_before {
         let t = i as f64 * H;
         inputs(&mut reference, t);
-        let r = solver::integrate_in(
-            Method::Rodas4,
-            &mut reference,
-            t,
-            t + H,
-            1e-12,
-            first,
-            &[],
-            &mut ws,
-        )
-        .unwrap();
+        let interval = solver::Interval::new(t, t + H, 1e-12).first_step(first);
+        let r = solver::integrate_in(Method::Rodas4, &mut reference, interval, &mut ws).unwrap();
         first = r.last_step;
     }
     let taken = internal_steps.get();

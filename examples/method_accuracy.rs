@@ -9,7 +9,7 @@
 
 use std::time::Instant;
 
-use exosim::model::solver::{integrate_with, Method};
+use exosim::model::solver::{integrate_with, Interval, Method};
 use exosim::model::{Model, ModelInterface};
 use hydraulic_cylinder::HydraulicCylinder as Cyl;
 use pid_controller::PidController as Pid;
@@ -35,7 +35,8 @@ fn run_cylinder(method: Method, rtol: f64, h: f64) -> (Vec<f64>, usize, f64) {
     for k in 0..30 {
         (m.u, m.v) = grid(k);
         for _ in 0..((1e-2 / h).round() as usize) {
-            let r = integrate_with(method, &mut m, t, t + h, rtol, first).unwrap();
+            let interval = Interval::new(t, t + h, rtol).first_step(first);
+            let r = integrate_with(method, &mut m, interval).unwrap();
             first = r.last_step;
             steps += r.steps;
             t += h;
@@ -55,7 +56,8 @@ fn run_pid(method: Method, rtol: f64) -> (f64, usize) {
     m.initialize(0.0).unwrap();
     let (mut t, mut first, mut steps) = (0.0, 0.0, 0);
     for _ in 0..1000 {
-        let r = integrate_with(method, &mut m, t, t + 1e-3, rtol, first).unwrap();
+        let interval = Interval::new(t, t + 1e-3, rtol).first_step(first);
+        let r = integrate_with(method, &mut m, interval).unwrap();
         first = r.last_step;
         steps += r.steps;
         t += 1e-3;

@@ -3,7 +3,7 @@
 //! NaN while `u < -10`. A failed integration must say why and leave the model's states and
 //! driven inputs as they were at the start.
 
-use exosim::model::solver::{integrate_driven, InputPolynomial, Method};
+use exosim::model::solver::{integrate_with, InputPolynomial, Interval, Method};
 use exosim::model::{Jacobian, Model, ModelInfo};
 use exosim::ModelInterface;
 use serde::{Deserialize, Serialize};
@@ -60,7 +60,7 @@ fn rodas4_follows_the_closed_form_solution() {
     // x0 = -2 over [0, 1]: x(1) = -2/3 at a local tolerance of 1e-10, checked to 2e-9 relative
     // (RODAS4's global error measured up to 11 x its local tolerance, tests/global_error.rs).
     let mut m = model(-2.0, 0.0);
-    let r = integrate_driven(Method::Rodas4, &mut m, 0.0, 1.0, 1e-10, 0.0, &[]).unwrap();
+    let r = integrate_with(Method::Rodas4, &mut m, Interval::new(0.0, 1.0, 1e-10)).unwrap();
     let exact = -2.0 / 3.0;
     println!(
         "x(1) = {}, relative error {:.1e}",
@@ -80,7 +80,7 @@ fn rodas4_follows_the_closed_form_solution() {
 fn a_blow_up_fails_the_step_and_puts_the_state_back() {
     // x0 = 1 reaches infinity at t = 1; the interval [0, 2] cannot be integrated.
     let mut m = model(1.0, 0.0);
-    let e = integrate_driven(Method::Rodas4, &mut m, 0.0, 2.0, 1e-6, 0.0, &[]).unwrap_err();
+    let e = integrate_with(Method::Rodas4, &mut m, Interval::new(0.0, 2.0, 1e-6)).unwrap_err();
     println!("blow-up: {e}");
     assert!(e.contains("change too fast"), "{e}");
     assert_eq!((m.x, m.u), (1.0, 0.0), "{e}");
@@ -95,12 +95,21 @@ fn non_finite_derivatives_fail_the_step_and_put_the_driven_input_back() {
         value: 0.0,
         derivatives: [-20.0, 0.0, 0.0],
     };
-    let e = integrate_driven(Method::Rodas4, &mut m, 0.0, 1.0, 1e-6, 0.0, &[ramp]).unwrap_err();
+    let e = integrate_with(
+        Method::Rodas4,
+        &mut m,
+        Interval::new(0.0, 1.0, 1e-6).driven(&[ramp]),
+    )
+    .unwrap_err();
     println!("NaN rate: {e}");
     assert!(e.contains("not finite"), "{e}");
     assert_eq!((m.x, m.u), (-1.0, 0.0), "{e}");
     // The same ramp over [0, 0.4] stays finite and ends with the input at its end value.
-    let r = integrate_driven(Method::Rodas4, &mut m, 0.0, 0.4, 1e-6, 0.0, &[ramp]);
+    let r = integrate_with(
+        Method::Rodas4,
+        &mut m,
+        Interval::new(0.0, 0.4, 1e-6).driven(&[ramp]),
+    );
     assert!(r.is_ok(), "{r:?}");
     assert_eq!(m.u, -8.0);
 }

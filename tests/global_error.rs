@@ -19,7 +19,9 @@
 //! prints every state's error, `GLOBAL_ERROR_REPORT_ONLY=1` reports without failing).
 
 use exosim::fmi2::instance_tolerance;
-use exosim::model::solver::{integrate_driven, integrate_in, InputPolynomial, Method, Workspace};
+use exosim::model::solver::{
+    integrate_in, integrate_with, InputPolynomial, Interval, Method, Workspace,
+};
 use exosim::model::{Model, ModelInterface};
 use hydraulic_cylinder::HydraulicCylinder as Cyl;
 use pid_controller::PidController as Pid;
@@ -117,20 +119,26 @@ fn check_within<M: Model>(
 ) {
     for h in STEPS {
         let reference = run(model.clone(), h, t_end, &inputs, |m, t0, t1, first, d| {
-            integrate_driven(Method::Rodas4, m, t0, t1, REFERENCE_RTOL, first, d)
+            let interval = Interval::new(t0, t1, REFERENCE_RTOL);
+            integrate_with(Method::Rodas4, m, interval.first_step(first).driven(d))
                 .unwrap()
                 .last_step
         });
         let looser = run(model.clone(), h, t_end, &inputs, |m, t0, t1, first, d| {
-            integrate_driven(Method::Rodas4, m, t0, t1, 10.0 * REFERENCE_RTOL, first, d)
+            let interval = Interval::new(t0, t1, 10.0 * REFERENCE_RTOL);
+            integrate_with(Method::Rodas4, m, interval.first_step(first).driven(d))
                 .unwrap()
                 .last_step
         });
         let converged = worst(&looser, &reference, name);
         let bdf = run(model.clone(), h, t_end, &inputs, |m, t0, t1, _, d| {
-            integrate_driven(Method::Bdf, m, t0, t1, INDEPENDENT_RTOL, 0.0, d)
-                .unwrap()
-                .last_step
+            integrate_with(
+                Method::Bdf,
+                m,
+                Interval::new(t0, t1, INDEPENDENT_RTOL).driven(d),
+            )
+            .unwrap()
+            .last_step
         });
         let agreement = worst(&bdf, &reference, name);
         println!(
@@ -156,7 +164,8 @@ fn check_within<M: Model>(
             let mut ws = Workspace::new::<M>();
             let mut steps = 0;
             let got = run(model.clone(), h, t_end, &inputs, |m, t0, t1, first, d| {
-                let r = integrate_in(method, m, t0, t1, rtol, first, d, &mut ws).unwrap();
+                let interval = Interval::new(t0, t1, rtol).first_step(first).driven(d);
+                let r = integrate_in(method, m, interval, &mut ws).unwrap();
                 steps += r.steps;
                 r.last_step
             });

@@ -11,7 +11,7 @@ mod common;
 use common::{vr, Fmu};
 use exosim::fmi2::abi::fmi2Status::*;
 use exosim::fmi2::export as x;
-use exosim::model::solver::{integrate_driven, InputPolynomial, Method};
+use exosim::model::solver::{integrate_with, InputPolynomial, Interval, Method};
 use exosim::model::{Model, ModelInterface};
 use hydraulic_cylinder::HydraulicCylinder as Cyl;
 
@@ -46,12 +46,13 @@ fn reference(law: Law) -> Vec<f64> {
     for i in 0..N {
         let t = i as f64 * H;
         let (value, derivatives) = law(t);
-        let p = InputPolynomial {
+        let p = [InputPolynomial {
             vr: u,
             value,
             derivatives,
-        };
-        let r = integrate_driven(Method::Bdf, &mut m, t, t + H, 1e-12, first, &[p]).unwrap();
+        }];
+        let interval = Interval::new(t, t + H, 1e-12).first_step(first).driven(&p);
+        let r = integrate_with(Method::Bdf, &mut m, interval).unwrap();
         first = r.last_step;
         m.calculate(t + H);
         out.push(m.get_real(vr::<Cyl>("F")).unwrap());
@@ -306,7 +307,9 @@ fn the_fast_path_integrates_a_ramp_driven_quadrature_exactly() {
         value: 0.0,
         derivatives: [a, 0.0, 0.0],
     };
-    let r = integrate_driven(Method::Rodas4, &mut m, 0.0, t1, 1e-3, t1, &[ramp]).unwrap();
+    let ramp = [ramp];
+    let interval = Interval::new(0.0, t1, 1e-3).first_step(t1).driven(&ramp);
+    let r = integrate_with(Method::Rodas4, &mut m, interval).unwrap();
     let exact = a * t1 * t1 / (2.0 * ti);
     let err = (m.x_i - exact).abs() / exact;
     println!(

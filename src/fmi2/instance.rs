@@ -799,14 +799,14 @@ impl<M: Model> Instance<M> {
                     derivatives,
                 }),
         );
+        let interval =
+            solver::Interval::new(t, end, super::instance_tolerance(M::INTEGRATOR, rtol))
+                .first_step(self.data.next_first_step)
+                .driven(&driven);
         let result = solver::integrate_in(
             M::INTEGRATOR,
             &mut self.data.model,
-            t,
-            end,
-            super::instance_tolerance(M::INTEGRATOR, rtol),
-            self.data.next_first_step,
-            &driven,
+            interval,
             &mut self.workspace,
         );
         let outcome = self.finish_step(t, end, h, result, &driven, &inputs);

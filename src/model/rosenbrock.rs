@@ -29,7 +29,7 @@
 
 use nalgebra::SMatrix;
 
-use super::solver::{set_driven_inputs, InputPolynomial, StepReport, MAX_INTERNAL_STEPS};
+use super::solver::{set_driven_inputs, InputPolynomial, Interval, StepReport, MAX_INTERNAL_STEPS};
 use super::{clamp_to, Jacobian, Model};
 
 /// Largest state count the fast path takes (larger models use diffsol).
@@ -137,10 +137,8 @@ impl Workspace {
     }
 }
 
-/// Integrates the model from `t0` to `t1` with RODAS4 at local relative tolerance `rtol`
-/// (absolute `rtol * nominal` per state), the `inputs` following their polynomials (clamped to
-/// their ranges) and the other inputs held. `first_step` is the first internal step to try
-/// (0: 1 % of the interval); the report's `last_step` is the step the controller proposed after
+/// Integrates the model over `interval` with RODAS4 (its `first_step` 0: 1 % of the interval;
+/// its `inputs` clamped to their ranges at every stage); the report's `last_step` is the step the controller proposed after
 /// the interval's first internal step (the next interval's first step takes a like kick of its
 /// new inputs).
 ///
@@ -149,17 +147,13 @@ impl Workspace {
 /// driven input is set to its polynomial's start value.
 pub fn integrate<M: Model>(
     model: &mut M,
-    t0: f64,
-    t1: f64,
-    rtol: f64,
-    first_step: f64,
-    inputs: &[InputPolynomial],
+    interval: &Interval,
     ws: &mut Workspace,
 ) -> Option<Result<StepReport, String>> {
     macro_rules! sized {
         ($($n:literal),*) => {
             match M::N_STATES {
-                $($n => run::<M, $n>(model, t0, t1, rtol, first_step, inputs, ws),)*
+                $($n => run::<M, $n>(model, interval, ws),)*
                 _ => None,
             }
         };
@@ -217,13 +211,16 @@ impl<M: Model> System<'_, M> {
 
 fn run<M: Model, const N: usize>(
     model: &mut M,
-    t0: f64,
-    t1: f64,
-    rtol: f64,
-    first_step: f64,
-    inputs: &[InputPolynomial],
+    interval: &Interval,
     ws: &mut Workspace,
 ) -> Option<Result<StepReport, String>> {
+    let Interval {
+        t0,
+        t1,
+        rtol,
+        first_step,
+        inputs,
+    } = *interval;
     debug_assert_eq!(N, M::N_STATES);
     if ws.analytic.is_none() {
         ws.analytic = Some(model.state_jacobian(t0, &mut ws.jacobian));

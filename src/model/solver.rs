@@ -102,32 +102,76 @@ impl Method {
 /// See [`Method::tolerance_factor`].
 const RODAS4_TOLERANCE_FACTOR: f64 = 0.05;
 
-/// Integrates the model's continuous states from `t0` to `t1` with the model's method
-/// ([`Model::INTEGRATOR`]), inputs held at their current values, to relative tolerance `rtol`
-/// (absolute tolerance `rtol * nominal` per state).
+/// One interval of integration: from `t0` to `t1` [s] at the local relative tolerance `rtol`
+/// (absolute `rtol * nominal` per state), starting with the internal step `first_step`, with
+/// `inputs` following their polynomials over it (set on the model at every evaluation, clamped
+/// to each input's declared range as the FMU clamps a value set from outside) and the other
+/// inputs held at their current values.
+#[derive(Clone, Copy, Debug)]
+pub struct Interval<'a> {
+    /// Start [s].
+    pub t0: f64,
+    /// End [s].
+    pub t1: f64,
+    /// Local relative tolerance.
+    pub rtol: f64,
+    /// First internal step to try [s]; 0: the method chooses from `t1 - t0`.
+    pub first_step: f64,
+    /// The inputs that follow polynomials over the interval.
+    pub inputs: &'a [InputPolynomial],
+}
+
+impl Interval<'static> {
+    /// From `t0` to `t1` at `rtol`, the method choosing the first step, every input held.
+    pub fn new(t0: f64, t1: f64, rtol: f64) -> Self {
+        Self {
+            t0,
+            t1,
+            rtol,
+            first_step: 0.0,
+            inputs: &[],
+        }
+    }
+}
+
+impl Interval<'_> {
+    /// The same interval, its first internal step `h` [s] (0: the method's choice).
+    pub fn first_step(self, h: f64) -> Self {
+        Self {
+            first_step: h,
+            ..self
+        }
+    }
+
+    /// The same interval with `inputs` following their polynomials over it.
+    pub fn driven(self, inputs: &[InputPolynomial]) -> Interval<'_> {
+        Interval {
+            t0: self.t0,
+            t1: self.t1,
+            rtol: self.rtol,
+            first_step: self.first_step,
+            inputs,
+        }
+    }
+}
+
+/// Integrates the model's continuous states over `interval` with the model's method
+/// ([`Model::INTEGRATOR`]).
 ///
-/// `first_step` is the suggested first internal step (0: let the method choose from `t1 - t0`).
-/// On success the model holds the states at `t1`; on failure it is unchanged and the error says why.
-pub fn integrate<M: Model>(
-    model: &mut M,
-    t0: f64,
-    t1: f64,
-    rtol: f64,
-    first_step: f64,
-) -> Result<StepReport, String> {
-    integrate_with(M::INTEGRATOR, model, t0, t1, rtol, first_step)
+/// On success the model holds the states at `t1` (and the driven inputs their values there); on
+/// failure it is unchanged and the error says why.
+pub fn integrate<M: Model>(model: &mut M, interval: Interval) -> Result<StepReport, String> {
+    integrate_with(M::INTEGRATOR, model, interval)
 }
 
 /// [`integrate`] with a chosen method.
 pub fn integrate_with<M: Model>(
     method: Method,
     model: &mut M,
-    t0: f64,
-    t1: f64,
-    rtol: f64,
-    first_step: f64,
+    interval: Interval,
 ) -> Result<StepReport, String> {
-    integrate_driven(method, model, t0, t1, rtol, first_step, &[])
+    let mut ws = Workspace::new::<M>();
+    integrate_in(method, model, interval, &mut ws)
 }
 
 /// `value` limited to the declared range of variable `vr` of `M`.
@@ -198,55 +242,32 @@ pub fn set_driven_inputs<M: Model>(model: &mut M, inputs: &[InputPolynomial], si
     }
 }
 
-/// [`integrate_with`] with the `inputs` following their polynomials over the interval (set on
-/// the model at every evaluation, clamped to each input's declared `min`/`max`, as the FMU
-/// clamps a value set from outside); on success they hold their values at `t1`.
-pub fn integrate_driven<M: Model>(
-    method: Method,
-    model: &mut M,
-    t0: f64,
-    t1: f64,
-    rtol: f64,
-    first_step: f64,
-    inputs: &[InputPolynomial],
-) -> Result<StepReport, String> {
-    let mut ws = Workspace::new::<M>();
-    integrate_in(method, model, t0, t1, rtol, first_step, inputs, &mut ws)
-}
-
-/// [`integrate_driven`] with the caller's scratch (kept between calls, so that the fast path
+/// [`integrate_with`] with the caller's scratch (kept between calls, so that the fast path
 /// allocates nothing). A [`Method::Rodas4`] model that the fast path cannot take (too many
 /// states, no analytic Jacobian) runs [`Method::Esdirk34`] at `rtol` scaled by the ratio of
 /// their [`Method::tolerance_factor`]s.
-#[allow(clippy::too_many_arguments)]
 pub fn integrate_in<M: Model>(
     method: Method,
     model: &mut M,
-    t0: f64,
-    t1: f64,
-    rtol: f64,
-    first_step: f64,
-    inputs: &[InputPolynomial],
+    interval: Interval,
     ws: &mut Workspace,
 ) -> Result<StepReport, String> {
-    let n = M::N_STATES;
-    if n == 0 || t1 <= t0 {
+    let Interval { t0, t1, rtol, .. } = interval;
+    if M::N_STATES == 0 || t1 <= t0 {
         if t1 > t0 {
-            set_driven_inputs(model, inputs, t1 - t0);
+            set_driven_inputs(model, interval.inputs, t1 - t0);
         }
         return Ok(StepReport::default());
     }
     if method == Method::Rodas4 {
-        if let Some(result) =
-            super::rosenbrock::integrate(model, t0, t1, rtol, first_step, inputs, ws)
-        {
+        if let Some(result) = super::rosenbrock::integrate(model, &interval, ws) {
             return result;
         }
         let fallback = Method::Esdirk34;
         let rtol = rtol * fallback.tolerance_factor() / method.tolerance_factor();
-        return integrate_diffsol(fallback, model, t0, t1, rtol, first_step, inputs);
+        return integrate_diffsol(fallback, model, &Interval { rtol, ..interval });
     }
-    integrate_diffsol(method, model, t0, t1, rtol, first_step, inputs)
+    integrate_diffsol(method, model, &interval)
 }
 
 /// The scratch of [`integrate_in`].
@@ -255,12 +276,15 @@ pub use super::rosenbrock::Workspace;
 fn integrate_diffsol<M: Model>(
     method: Method,
     model: &mut M,
-    t0: f64,
-    t1: f64,
-    rtol: f64,
-    first_step: f64,
-    inputs: &[InputPolynomial],
+    interval: &Interval,
 ) -> Result<StepReport, String> {
+    let Interval {
+        t0,
+        t1,
+        rtol,
+        first_step,
+        inputs,
+    } = *interval;
     let drive = |m: &mut M, t: f64| set_driven_inputs(m, inputs, t - t0);
     let n = M::N_STATES;
     drive(model, t0);
