@@ -471,7 +471,7 @@ impl<M: Model> Instance<M> {
         self.ensure_outputs();
         let mut dx: Option<Vec<f64>> = None;
         for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
-            let v = self.vars[vr as usize];
+            let v = &self.vars[vr as usize];
             *out = if self.is_tolerance(vr) {
                 self.data.tolerance
             } else if let Some(state_vr) = v.derivative_of {
@@ -788,17 +788,15 @@ impl<M: Model> Instance<M> {
         let inputs = std::mem::take(&mut self.real_inputs);
         let mut driven = std::mem::take(&mut self.driven);
         driven.clear();
-        driven.extend(
-            inputs
-                .iter()
-                .zip(&self.data.input_derivatives)
-                .filter(|(_, d)| d.iter().any(|&x| x != 0.0))
-                .map(|(&vr, &derivatives)| solver::InputPolynomial {
+        for (&vr, &derivatives) in inputs.iter().zip(&self.data.input_derivatives) {
+            if derivatives != [0.0; 3] {
+                driven.push(solver::InputPolynomial {
                     vr,
                     value: self.data.model.get_real(vr).unwrap_or(0.0),
                     derivatives,
-                }),
-        );
+                });
+            }
+        }
         let interval =
             solver::Interval::new(t, end, super::instance_tolerance(M::INTEGRATOR, rtol))
                 .first_step(self.data.next_first_step)
