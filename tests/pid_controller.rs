@@ -960,3 +960,43 @@ fn directional_derivatives_of_y_unlimited_and_with_respect_to_u_ff() {
         }
     }
 }
+
+/// Tiny gains (allowed: only k = 0 is refused) with feed-forward: every Jacobian entry stays
+/// finite, output not limited (a subnormal gain, where 1/k overflows) and limited, and the
+/// tracking entry of u_ff is -kFF/(k Ni Ti) when limited, 0 when not.
+#[test]
+fn jacobian_stays_finite_for_a_tiny_gain() {
+    use exosim::model::{solver::jacobian_shape, Jacobian};
+    for (k, u_s, limited) in [(1e-309, 0.0, false), (1e-300, 1e300, true)] {
+        let mut m = Pid {
+            k,
+            with_feed_forward: true,
+            k_ff: 1.0,
+            u_s,
+            ..Default::default()
+        };
+        m.validate().unwrap();
+        m.initialize(0.0).unwrap();
+        m.u_ff = if limited { 2.0 } else { 0.0 };
+        let (rows, cols) = jacobian_shape::<Pid>();
+        let mut jac = Jacobian::zeros(rows, cols);
+        assert!(m.jacobian(0.0, &mut jac));
+        assert!(
+            jac.data.iter().all(|v| v.is_finite()),
+            "u_s = {u_s}: {:?}",
+            jac.data
+        );
+        let u_ff_column = 4;
+        let expected = if limited {
+            -m.k_ff / (m.k * m.ni * m.ti)
+        } else {
+            0.0
+        };
+        close(
+            jac.get(0, u_ff_column),
+            expected,
+            1e-12,
+            "d der(x_i)/d u_ff",
+        );
+    }
+}

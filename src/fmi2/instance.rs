@@ -760,7 +760,8 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// `fmi2DoStep`: integrates from `t` to `t + h` with inputs held.
+    /// `fmi2DoStep`: integrates from `t` to `t + h`, the inputs held or, where
+    /// `fmi2SetRealInputDerivatives` gave their derivatives, following their polynomials.
     pub fn do_step(&mut self, t: f64, h: f64) -> Outcome {
         if !(h > 0.0 && h.is_finite()) {
             return Err(format!(

@@ -469,3 +469,53 @@ pub fn jacobian_fd<M: Model>(model: &M, time: f64) -> Jacobian {
 pub fn variable_by_name<M: ModelInterface>(name: &str) -> Option<&'static Variable> {
     M::VARIABLES.iter().find(|v| v.name == name)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn input(min: Option<f64>, max: Option<f64>) -> Variable {
+        Variable {
+            name: "u",
+            value_reference: 0,
+            kind: VariableType::Real,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            initial: None,
+            unit: None,
+            display_unit: None,
+            start: Some(0.0),
+            min,
+            max,
+            nominal: None,
+            description: "",
+            state_index: None,
+            derivative_of: None,
+            depends_on: None,
+            enumeration: None,
+        }
+    }
+
+    /// Both bounds, one of them, none: the bounds with the missing side infinite, and values
+    /// clamped to them (unchanged inside and without bounds; NaN to the lower bound).
+    #[test]
+    fn bounds_and_clamp() {
+        let both = input(Some(-1.0), Some(2.0));
+        assert_eq!(both.bounds(), Some((-1.0, 2.0)));
+        assert_eq!(
+            [-3.0, -1.0, 0.5, 2.0, 7.0].map(|u| both.clamp(u)),
+            [-1.0, -1.0, 0.5, 2.0, 2.0]
+        );
+        let above = input(Some(0.0), None);
+        assert_eq!(above.bounds(), Some((0.0, f64::INFINITY)));
+        assert_eq!([-1.0, 1e300].map(|u| above.clamp(u)), [0.0, 1e300]);
+        let below = input(None, Some(0.0));
+        assert_eq!(below.bounds(), Some((f64::NEG_INFINITY, 0.0)));
+        assert_eq!([-1e300, 1.0].map(|u| below.clamp(u)), [-1e300, 0.0]);
+        let free = input(None, None);
+        assert_eq!(free.bounds(), None);
+        assert_eq!(free.clamp(-1e300), -1e300);
+        assert!(free.clamp(f64::NAN).is_nan());
+        assert_eq!(both.clamp(f64::NAN), -1.0);
+    }
+}

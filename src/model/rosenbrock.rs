@@ -138,9 +138,9 @@ impl Workspace {
 }
 
 /// Integrates the model over `interval` with RODAS4 (its `first_step` 0: 1 % of the interval;
-/// its `inputs` clamped to their ranges at every stage); the report's `last_step` is the step the controller proposed after
-/// the interval's first internal step (the next interval's first step takes a like kick of its
-/// new inputs).
+/// its `inputs` clamped to their ranges at every stage); the report's `last_step` is the step
+/// the controller proposed after the interval's first internal step (the next interval's first
+/// step takes a like kick of its new inputs).
 ///
 /// Returns `None`, with the model untouched, when the fast path does not apply: more than
 /// [`MAX_STATES`] states, or no analytic Jacobian. On error the states are put back and each

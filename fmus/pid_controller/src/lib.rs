@@ -350,9 +350,6 @@ impl PidController {
         } else {
             0.0
         };
-        // dv/k, for the tracking term dv/(k Ni) without a factor 1/k (which overflows for a
-        // tiny gain where dv/(k Ni) does not).
-        let dv_per_k = [i, -c_d, self.wp + c_d * self.wd, -(1.0 + c_d), ff / self.k];
         let dv = [
             self.k * i,
             -self.k * c_d,
@@ -364,8 +361,17 @@ impl PidController {
         let de = [0.0, 0.0, 1.0, -1.0, 0.0];
         let dxd = [0.0, -1.0, self.wd, -1.0, 0.0];
         let (track_gain, i_rate, d_rate) = ((s - 1.0) / self.ni, i / self.ti, d * inverse_t_f);
+        // The tracking term (s - 1) dv/(k Ni), from dv/k where dv is proportional to k (no 1/k
+        // that overflows for a tiny gain), and zero unless the output is limited.
+        let track = [
+            track_gain * i,
+            track_gain * -c_d,
+            track_gain * (self.wp + c_d * self.wd),
+            track_gain * -(1.0 + c_d),
+            track_gain * ff / self.k,
+        ];
         for col in 0..5 {
-            jac.set(0, col, i_rate * (de[col] + track_gain * dv_per_k[col]));
+            jac.set(0, col, i_rate * (de[col] + track[col]));
             jac.set(1, col, d_rate * dxd[col]);
             if outputs {
                 jac.set(2, col, s * dv[col]);
@@ -475,9 +481,9 @@ impl Model for PidController {
     fn derivatives(&self, _time: f64, dx: &mut [f64]) {
         let ev = self.eval();
         dx[0] = if self.with_i() {
-            // The windup term vanishes unless the output is limited (its division only then).
+            // The windup term vanishes unless the output is limited.
             let windup = if ev.saturated {
-                (ev.y - ev.v) / (self.k * self.ni)
+                (ev.y - ev.v) * (1.0 / (self.k * self.ni))
             } else {
                 0.0
             };
