@@ -2,7 +2,7 @@
 //! integrator reads) against the state rows of the full analytic `Model::jacobian` (itself checked against finite differences in each model's
 //! tests), at operating points that reach every branch: PID limited and free, each controller
 //! type; cylinder spool on either side, beyond its stroke, at a stop, chambers cavitating;
-//! pneumatic motor driving and back-driven, both valve orders.
+//! pneumatic motor driving and back-driven, both valve orders, with and without hysteresis.
 
 use exosim::model::solver::jacobian_shape;
 use exosim::model::{Jacobian, Model, ModelInterface};
@@ -133,15 +133,23 @@ fn pneumatic_motor_state_jacobian_is_the_state_rows_of_its_jacobian() {
             4.3e5, 1.2e5, 0.0, 0.0, 6.1, 2.1, 1.0, -2.0, 3e-4, 20.0, 6.0, 2.0, 0.1, -0.01,
         ],
     ];
-    for order in [1, 2] {
-        for x in points {
-            let mut m = Pm {
-                valve_order: order,
-                ..Pm::default()
-            };
-            m.set_states(&x[..10]);
-            (m.u_a, m.u_b, m.theta_out, m.omega_out) = (x[10], x[11], x[12], x[13]);
-            assert_state_block_matches(&m, &format!("motor order {order} at {x:?}"));
+    // Without hysteresis and with a band of 0.5 V (at the first point the play states 7.5 and
+    // 2.2 V lie 0.5 and 0.2 V from the voltages: about the band's edge and within it).
+    for hysteresis in [0.0, 0.5] {
+        for order in [1, 2] {
+            for x in points {
+                let mut m = Pm {
+                    valve_order: order,
+                    hysteresis,
+                    ..Pm::default()
+                };
+                m.set_states(&x[..10]);
+                (m.u_a, m.u_b, m.theta_out, m.omega_out) = (x[10], x[11], x[12], x[13]);
+                assert_state_block_matches(
+                    &m,
+                    &format!("motor order {order}, hysteresis {hysteresis} at {x:?}"),
+                );
+            }
         }
     }
 }

@@ -206,7 +206,9 @@ impl Div for Dual {
     #[allow(clippy::suspicious_arithmetic_impl)] // the quotient rule
     fn div(self, o: Self) -> Self {
         let inv = 1.0 / o.v;
-        let v = self.v * inv;
+        // The value as the plain evaluation divides (not times `inv`): a dual evaluation's
+        // values are then the plain one's, bit for bit.
+        let v = self.v / o.v;
         Self {
             v,
             g: std::array::from_fn(|i| (self.g[i] - v * o.g[i]) * inv),
@@ -1277,6 +1279,22 @@ impl Model for PneumaticMotor {
     fn state_jacobian(&self, _time: f64, jac: &mut Jacobian) -> bool {
         // The state rows of `jacobian` (all the integrator reads), with nothing allocated.
         let (_, e) = self.eval_with_gradients();
+        write_state_rows(&e, jac);
+        true
+    }
+
+    fn derivatives_and_state_jacobian(
+        &self,
+        _time: f64,
+        dx: &mut [f64],
+        jac: &mut Jacobian,
+    ) -> bool {
+        // One dual evaluation gives both: its values are the plain evaluation's, bit for bit
+        // (tests/state_jacobian.rs), so the integrator's step start needs no second evaluation.
+        let (_, e) = self.eval_with_gradients();
+        for (d, der) in dx.iter_mut().zip(&e.der) {
+            *d = der.v;
+        }
         write_state_rows(&e, jac);
         true
     }
