@@ -70,15 +70,25 @@ pub const AIR: usize = 4;
 /// The catalogue factor of column `col` at gauge pressure `p_bar` [bar], interpolated, and its
 /// slope [1/bar].
 pub fn catalogue_factor(col: usize, p_bar: f64) -> (f64, f64) {
+    catalogue_row(p_bar)[col]
+}
+
+/// Every column of [`CATALOGUE_FACTORS`] at gauge pressure `p_bar` [bar] as
+/// [`catalogue_factor`] gives it, the table's segment found once for all of them (beyond the
+/// last row the last segment extended, at or below 0 bar the first row).
+pub fn catalogue_row(p_bar: f64) -> [(f64, f64); 5] {
     let t = &CATALOGUE_FACTORS;
     if p_bar <= 0.0 {
-        return (t[0][col], 0.0);
+        return t[0].map(|y| (y, 0.0));
     }
     let last = t.len() - 1;
     let i = (1..=last).find(|&i| p_bar <= t[i][0]).unwrap_or(last);
-    let (x0, y0, x1, y1) = (t[i - 1][0], t[i - 1][col], t[i][0], t[i][col]);
-    let k = (y1 - y0) / (x1 - x0);
-    (y0 + k * (p_bar - x0), k)
+    let (x0, x1) = (t[i - 1][0], t[i][0]);
+    std::array::from_fn(|col| {
+        let (y0, y1) = (t[i - 1][col], t[i][col]);
+        let k = (y1 - y0) / (x1 - x0);
+        (y0 + k * (p_bar - x0), k)
+    })
 }
 
 /// C1 ramp: 0 below `-d`, `x` above `d`, a parabola in between (`d = 0`: `max(x, 0)`); value and
@@ -981,11 +991,10 @@ impl PneumaticMotor {
             let a = (max0(p) + self.p_atm) / (self.p_atm + self.p_ref);
             return (r, S::cst(1.0), a);
         }
-        let pb = p.val() / 1e5;
-        let rb = self.p_ref / 1e5;
+        let here = catalogue_row(p.val() / 1e5);
+        let reference = catalogue_row(self.p_ref / 1e5);
         let f = |col: usize| {
-            let (y, dy) = catalogue_factor(col, pb);
-            let y_ref = catalogue_factor(col, rb).0;
+            let ((y, dy), y_ref) = (here[col], reference[col].0);
             p.chain(y / y_ref, dy / (1e5 * y_ref))
         };
         (f(TORQUE), f(SPEED), f(AIR))
