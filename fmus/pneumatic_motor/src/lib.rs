@@ -1079,6 +1079,12 @@ impl PneumaticMotor {
 
     /// The equations at `x` = states (state order) then inputs `u_A, u_B, theta_out, omega_out`.
     pub fn eval<S: Scalar>(&self, x: [S; NC]) -> Eval<S> {
+        self.eval_parts(x, true)
+    }
+
+    /// [`Self::eval`]; with `outputs` false the pneumatic power `p_pn` (an output only, two
+    /// logarithms) is not worked out (NaN): the integrator's evaluations need the derivatives.
+    fn eval_parts<S: Scalar>(&self, x: [S; NC], outputs: bool) -> Eval<S> {
         let one = S::cst(1.0);
         let (dp_a, dr_a, dh_a) = self.valve(x[P_A], x[R_A], x[H_A], x[U_A]);
         let (dp_b, dr_b, dh_b) = self.valve(x[P_B], x[R_B], x[H_B], x[U_B]);
@@ -1101,7 +1107,11 @@ impl PneumaticMotor {
             let zv = z.val();
             z.chain(zv.ln_1p(), 1.0 / (1.0 + zv))
         };
-        let p_pn = (q_a * ln1p(x[P_A]) + q_b * ln1p(x[P_B])) * self.p_atm;
+        let p_pn = if outputs {
+            (q_a * ln1p(x[P_A]) + q_b * ln1p(x[P_B])) * self.p_atm
+        } else {
+            S::cst(f64::NAN)
+        };
         // Ports shut: no flow; each port's trapped air follows the vanes isothermally with the
         // volume change linearised, d(p + p_atm)/(p + p_atm) = -+ D dtheta/V_port (a modelling
         // choice: its integral is exponential in the angle; leakage past the vanes, which would
@@ -1273,7 +1283,7 @@ impl Model for PneumaticMotor {
     }
 
     fn derivatives(&self, _time: f64, dx: &mut [f64]) {
-        dx.copy_from_slice(&self.evaluate().der);
+        dx.copy_from_slice(&self.eval_parts(self.point(), false).der);
     }
 
     fn calculate(&mut self, _time: f64) {
@@ -1287,7 +1297,7 @@ impl Model for PneumaticMotor {
 
     fn state_jacobian(&self, _time: f64, jac: &mut Jacobian) -> bool {
         // The state rows of `jacobian` (all the integrator reads), with nothing allocated.
-        let (_, e) = self.eval_with_gradients();
+        let (_, e) = self.eval_with_gradients(false);
         write_state_rows(&e, jac);
         true
     }
@@ -1300,7 +1310,7 @@ impl Model for PneumaticMotor {
     ) -> bool {
         // One dual evaluation gives both: its values are the plain evaluation's, bit for bit
         // (tests/state_jacobian.rs), so the integrator's step start needs no second evaluation.
-        let (_, e) = self.eval_with_gradients();
+        let (_, e) = self.eval_with_gradients(false);
         for (d, der) in dx.iter_mut().zip(&e.der) {
             *d = der.v;
         }
@@ -1309,7 +1319,7 @@ impl Model for PneumaticMotor {
     }
 
     fn jacobian(&self, _time: f64, jac: &mut Jacobian) -> bool {
-        let (p, e) = self.eval_with_gradients();
+        let (p, e) = self.eval_with_gradients(true);
         let unit = |i: usize| Dual::var(p[i], i).g;
         let mut outputs: Vec<[f64; NC]> = Vec::new();
         for vr in real_outputs::<Self>() {
@@ -1339,10 +1349,12 @@ impl Model for PneumaticMotor {
 
 impl PneumaticMotor {
     /// The evaluation on dual numbers at the current point: every result with its gradient over
-    /// the states and Real inputs; and the point.
-    fn eval_with_gradients(&self) -> ([f64; NC], Eval<Dual>) {
+    /// the states and Real inputs (the outputs too when `outputs`, see [`Self::eval_parts`]);
+    /// and the point.
+    fn eval_with_gradients(&self, outputs: bool) -> ([f64; NC], Eval<Dual>) {
         let p = self.point();
-        (p, self.eval(std::array::from_fn(|i| Dual::var(p[i], i))))
+        let x = std::array::from_fn(|i| Dual::var(p[i], i));
+        (p, self.eval_parts(x, outputs))
     }
 }
 
