@@ -47,9 +47,11 @@ fn assert_state_block_matches<M: Model>(model: &M, case: &str) {
         model.derivatives_and_state_jacobian(0.0, &mut both_dx, &mut both),
         "{case}"
     );
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     assert_eq!(
-        both_dx, dx,
-        "{case}: derivatives_and_state_jacobian's derivatives"
+        bits(&both_dx),
+        bits(&dx),
+        "{case}: derivatives_and_state_jacobian's derivatives {both_dx:?} vs {dx:?}"
     );
     for r in 0..n {
         for c in 0..cols {
@@ -122,7 +124,7 @@ fn cylinder_state_jacobian_is_the_state_rows_of_its_jacobian() {
 fn pneumatic_motor_state_jacobian_is_the_state_rows_of_its_jacobian() {
     // States p_A, p_B, r_A, r_B, uh_A, uh_B, theta_m, omega_m, phi, tau_FB; inputs u_A, u_B,
     // theta_out, omega_out (points of tests/pneumatic_motor.rs's Jacobian check).
-    let points: [[f64; 14]; 3] = [
+    let points: [[f64; 14]; 4] = [
         [
             4.5e5, 1.2e5, 3e5, -2e5, 7.5, 2.2, 31.0, 350.0, 4.6e-4, 25.0, 8.0, 2.0, 0.3, 2.0,
         ],
@@ -132,9 +134,14 @@ fn pneumatic_motor_state_jacobian_is_the_state_rows_of_its_jacobian() {
         [
             4.3e5, 1.2e5, 0.0, 0.0, 6.1, 2.1, 1.0, -2.0, 3e-4, 20.0, 6.0, 2.0, 0.1, -0.01,
         ],
+        // The play state of valve A above its voltage by more than the band's half-width.
+        [
+            4.5e5, 1.2e5, 3e5, -2e5, 8.4, 2.2, 31.0, 350.0, 4.6e-4, 25.0, 8.0, 2.0, 0.3, 2.0,
+        ],
     ];
-    // Without hysteresis and with a band of 0.5 V (at the first point the play states 7.5 and
-    // 2.2 V lie 0.5 and 0.2 V from the voltages: about the band's edge and within it).
+    // Without hysteresis and with a band of 0.5 V, the play on the voltage with a dead zone of
+    // +-0.25 V: at the first point valve A's voltage 0.5 V above its play state (outside the
+    // band), valve B's 0.2 V below (inside); at the last valve A's 0.4 V below (outside).
     for hysteresis in [0.0, 0.5] {
         for order in [1, 2] {
             for x in points {

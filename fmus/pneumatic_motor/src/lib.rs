@@ -1083,7 +1083,8 @@ impl PneumaticMotor {
     }
 
     /// [`Self::eval`]; with `outputs` false the pneumatic power `p_pn` (an output only, two
-    /// logarithms) is not worked out (NaN): the integrator's evaluations need the derivatives.
+    /// logarithms) is not worked out (NaN; 0 with the ports shut, as always): the integrator's
+    /// evaluations need the derivatives.
     fn eval_parts<S: Scalar>(&self, x: [S; NC], outputs: bool) -> Eval<S> {
         let one = S::cst(1.0);
         let (dp_a, dr_a, dh_a) = self.valve(x[P_A], x[R_A], x[H_A], x[U_A]);
@@ -1311,9 +1312,7 @@ impl Model for PneumaticMotor {
         // One dual evaluation gives both: its values are the plain evaluation's, bit for bit
         // (tests/state_jacobian.rs), so the integrator's step start needs no second evaluation.
         let (_, e) = self.eval_with_gradients(false);
-        for (d, der) in dx.iter_mut().zip(&e.der) {
-            *d = der.v;
-        }
+        dx.copy_from_slice(&e.der.map(|d| d.v));
         write_state_rows(&e, jac);
         true
     }
