@@ -19,13 +19,12 @@
 //! Before the timings it prints the internal integrator steps per communication step.
 //! Run: `cargo bench --bench cs_step`.
 
-use std::ffi::CString;
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use exosim::fmi2::abi::*;
 use exosim::fmi2::export as x;
-use exosim::fmi2::{guid, instance_tolerance, DEFAULT_TOLERANCE};
+use exosim::fmi2::{instance_tolerance, DEFAULT_TOLERANCE};
 use exosim::import::logger::LogSink;
 use exosim::model::solver::{self, Method};
 use exosim::model::{Jacobian, Model, ModelInterface};
@@ -34,64 +33,14 @@ use hydraulic_cylinder::HydraulicCylinder as Cyl;
 use pid_controller::PidController as Pid;
 use pneumatic_motor::PneumaticMotor as Pm;
 
+#[path = "../tests/common/cs_instance.rs"]
+mod cs_instance;
 #[path = "../tests/common/motions.rs"]
 mod motions;
+use cs_instance::{instance, instance_with_ints};
 use motions::{motion, motion_rates, pneumatic_motion, ramps, setpoint, setpoint_rate};
 
 const H: f64 = 1e-3;
-
-/// A CS instance of M after initialization, with `params` set.
-unsafe fn instance<M: Model>(log: &LogSink, params: &[(u32, f64)]) -> fmi2Component {
-    let callbacks = log.callbacks();
-    let g = CString::new(guid::<M>()).unwrap();
-    let c = x::instantiate::<M>(
-        c"bench".as_ptr(),
-        1,
-        g.as_ptr(),
-        std::ptr::null(),
-        &callbacks,
-        0,
-        0,
-    );
-    assert!(!c.is_null());
-    x::setup_experiment::<M>(c, 0, 0.0, 0.0, 0, 0.0);
-    x::enter_initialization_mode::<M>(c);
-    for (vr, v) in params {
-        assert_eq!(x::set_real::<M>(c, vr, 1, v), fmi2Status::fmi2OK);
-    }
-    assert_eq!(x::exit_initialization_mode::<M>(c), fmi2Status::fmi2OK);
-    c
-}
-
-/// A CS instance of M after initialization, with Integer `ints` and Real `params` set.
-unsafe fn instance_with_ints<M: Model>(
-    log: &LogSink,
-    ints: &[(u32, i32)],
-    params: &[(u32, f64)],
-) -> fmi2Component {
-    let callbacks = log.callbacks();
-    let g = CString::new(guid::<M>()).unwrap();
-    let c = x::instantiate::<M>(
-        c"bench".as_ptr(),
-        1,
-        g.as_ptr(),
-        std::ptr::null(),
-        &callbacks,
-        0,
-        0,
-    );
-    assert!(!c.is_null());
-    x::setup_experiment::<M>(c, 0, 0.0, 0.0, 0, 0.0);
-    x::enter_initialization_mode::<M>(c);
-    for (vr, v) in ints {
-        assert_eq!(x::set_integer::<M>(c, vr, 1, v), fmi2Status::fmi2OK);
-    }
-    for (vr, v) in params {
-        assert_eq!(x::set_real::<M>(c, vr, 1, v), fmi2Status::fmi2OK);
-    }
-    assert_eq!(x::exit_initialization_mode::<M>(c), fmi2Status::fmi2OK);
-    c
-}
 
 /// PD torques that hold the free knee and hip of the leg configuration near 0.3 / 0.2 rad:
 /// outputs knee.q, knee.w, hip.q, hip.w in, inputs knee.tau_in, hip.tau_in out.

@@ -14,13 +14,11 @@
 //! (`fmi2SetRealInputDerivatives`, PID and cylinder). It also prints the wall time per step,
 //! which on a shared machine is only a rough figure (the bench gives the timings).
 
-use std::ffi::CString;
 use std::hint::black_box;
 use std::time::Instant;
 
 use exosim::fmi2::abi::*;
 use exosim::fmi2::export as x;
-use exosim::fmi2::guid;
 use exosim::import::logger::LogSink;
 use exosim::model::Model;
 use hydraulic_cylinder::HydraulicCylinder as Cyl;
@@ -31,34 +29,12 @@ use pneumatic_motor::PneumaticMotor as Pm;
 #[allow(dead_code)]
 mod motions;
 use motions::{motion, motion_rates, pneumatic_motion, setpoint, setpoint_rate};
+#[path = "../tests/common/cs_instance.rs"]
+#[allow(dead_code)]
+mod cs_instance;
+use cs_instance::instance;
 
 const H: f64 = 1e-3;
-
-/// A CS instance of `M` after initialization with the Real parameters `params` set.
-unsafe fn instance<M: Model>(log: &LogSink, params: &[(u32, f64)]) -> fmi2Component {
-    let callbacks = log.callbacks();
-    let g = CString::new(guid::<M>()).unwrap();
-    let c = x::instantiate::<M>(
-        c"probe".as_ptr(),
-        1,
-        g.as_ptr(),
-        std::ptr::null(),
-        &callbacks,
-        0,
-        0,
-    );
-    assert!(!c.is_null(), "fmi2Instantiate failed");
-    assert_eq!(
-        x::setup_experiment::<M>(c, 0, 0.0, 0.0, 0, 0.0),
-        fmi2Status::fmi2OK
-    );
-    assert_eq!(x::enter_initialization_mode::<M>(c), fmi2Status::fmi2OK);
-    for (vr, v) in params {
-        assert_eq!(x::set_real::<M>(c, vr, 1, v), fmi2Status::fmi2OK);
-    }
-    assert_eq!(x::exit_initialization_mode::<M>(c), fmi2Status::fmi2OK);
-    c
-}
 
 /// `steps` communication steps of `M` with the inputs `values(t)` (and their slopes `rates(t)`
 /// when given); the last value of `output`.
