@@ -5,7 +5,7 @@
 
 #![allow(clippy::missing_safety_doc)]
 
-use std::cell::{Cell, RefCell};
+use std::cell::Cell;
 use std::ffi::{c_char, c_int, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe, UnwindSafe};
 use std::ptr;
@@ -53,14 +53,14 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 /// [`catch_panic`] now, and the message and location of the last panic caught inside one.
 struct FmiCalls {
     depth: Cell<u32>,
-    caught_panic: RefCell<Option<String>>,
+    caught_panic: Cell<Option<String>>,
 }
 
 thread_local! {
     static FMI_CALLS: FmiCalls = const {
         FmiCalls {
             depth: Cell::new(0),
-            caught_panic: RefCell::new(None),
+            caught_panic: Cell::new(None),
         }
     };
 }
@@ -99,32 +99,33 @@ fn catch_panic<R>(f: impl FnOnce() -> R + UnwindSafe) -> Result<R, String> {
     if !std::thread::panicking() {
         install_panic_hook();
     }
-    // One thread-local access per call (the hook reads the depth only when a panic happens).
-    let mut f = Some(f);
-    let inside = FMI_CALLS.try_with(|calls| {
-        let depth = calls.depth.get();
-        if depth == 0 {
-            calls.caught_panic.take();
-        }
-        calls.depth.set(depth + 1);
-        let result = catch_unwind(AssertUnwindSafe(|| f.take().map(|f| f())));
-        calls.depth.set(depth);
-        result.map_err(|payload| {
-            calls
-                .caught_panic
-                .take()
-                .unwrap_or_else(|| panic_text(&*payload))
+    // `None` when the thread's locals are gone (a call from another thread-local's
+    // destructor): the panic is still caught, its message kept, but the hook, finding no depth,
+    // hands it to the hook before it (which may print it) and its location is not recorded.
+    let depth = FMI_CALLS
+        .try_with(|calls| {
+            let depth = calls.depth.get();
+            calls.depth.set(depth + 1);
+            depth
         })
+        .ok();
+    let result = catch_unwind(f);
+    // The hook's record of a panic caught here; the outermost call also drops a stale one (a
+    // panic the model caught itself).
+    let recorded = depth.and_then(|depth| {
+        FMI_CALLS
+            .try_with(|calls| {
+                calls.depth.set(depth);
+                if result.is_err() || depth == 0 {
+                    calls.caught_panic.take()
+                } else {
+                    None
+                }
+            })
+            .ok()
+            .flatten()
     });
-    let result = match inside {
-        Ok(result) => result,
-        // The thread's locals are gone (a call from another thread-local's destructor): the
-        // panic is still caught, its message kept, but the hook, finding no depth, hands it to
-        // the hook before it (which may print it) and its location is not recorded.
-        Err(_) => catch_unwind(AssertUnwindSafe(|| f.take().map(|f| f())))
-            .map_err(|payload| panic_text(&*payload)),
-    };
-    result.map(|r| r.expect("the FMI call's body runs exactly once"))
+    result.map_err(|payload| recorded.unwrap_or_else(|| panic_text(&*payload)))
 }
 
 /// Runs `body` on the instance behind `c` after the null and call-sequence checks.
