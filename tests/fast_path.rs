@@ -263,3 +263,39 @@ fn the_error_estimates_are_of_order_4() {
         );
     }
 }
+
+#[test]
+fn the_steps_grow_as_fast_as_a_decaying_transient_allows() {
+    // From x0 = -1000, x = x0 / (1 - x0 t) falls off fast and then ever slower (der(x) = x^2,
+    // eigenvalue 2x from -2000 to -2), from a small first step as after a held input's jump: the
+    // error's factor shrinks from step to step, which the predictive controller follows and the
+    // standard proposal does not. Attempts over [0, 1] at rtol 1e-4 with the predictive
+    // controller alone: RODAS4 36, ROS4 41; with the smaller of it and the standard proposal
+    // (Hairer's codes) 43 and 46. The end value stays within 10 x rtol of the closed form at every
+    // tolerance.
+    for (method, most) in [(Method::Rodas4, 39), (Method::Ros4, 43)] {
+        for rtol in [1e-4, 1e-6, 1e-8] {
+            let mut m = model(-1000.0, 0.0);
+            let interval = Interval::new(0.0, 1.0, rtol).first_step(1e-5);
+            let r = integrate_with(method, &mut m, interval)
+                .unwrap_or_else(|e| panic!("{method:?} at rtol {rtol:e}: {e}"));
+            let exact = -1000.0 / 1001.0;
+            let attempts = r.steps + r.rejected;
+            println!(
+                "{method:?} at rtol {rtol:e}: {attempts} attempts, x(1) = {}",
+                m.x
+            );
+            assert!(
+                ((m.x - exact) / exact).abs() < 10.0 * rtol,
+                "{method:?} at rtol {rtol:e}: x(1) = {} against {exact}",
+                m.x
+            );
+            if rtol == 1e-4 {
+                assert!(
+                    attempts <= most,
+                    "{method:?}: {attempts} attempts at rtol 1e-4 (at most {most})"
+                );
+            }
+        }
+    }
+}

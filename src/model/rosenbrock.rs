@@ -20,13 +20,22 @@
 //!   an L-stable embedded method too): 4 stages, the fourth evaluated where the third is, so a
 //!   step costs 3 evaluations (a rejected one 2) and one LU; `x_new = x + sum_j m_j k_j`, error
 //!   estimate `sum_j e_j k_j`. Not stiffly accurate: its error estimate is the less faithful of the two
-//!   on the hydraulic models (global errors up to 48 x its local tolerance of 0.01 x the user's,
+//!   on the hydraulic models (global errors up to 56 x its local tolerance of 0.01 x the user's,
 //!   `tests/global_error.rs`), so it runs at a tighter local tolerance
 //!   ([`super::solver::Method::tolerance_factor`]) and pays for its cheaper steps only where the
 //!   communication step, not the accuracy, sets the step size (the PID).
 //!
-//! The step size follows Hairer and Wanner's controller with Gustafsson's predictive correction
-//! (their section IV.8), `err^(1/4)` taken as two square roots. Errors are measured in the RMS
+//! The step size follows the standard proposal `h (0.9 / err)^(1/4)` at an interval's first step
+//! and after a rejection, and from an interval's second accepted step on Gustafsson's predictive
+//! controller alone (K. Gustafsson, "Control-theoretic techniques for stepsize selection in
+//! implicit Runge-Kutta methods", ACM TOMS 20, 1994; Hairer and Wanner section IV.8), which
+//! follows the error's trend over the last two accepted steps; `err^(1/4)` is taken as two square
+//! roots. Hairer's codes take the smaller of the two proposals; the predictive one alone lets the
+//! steps grow as fast as the transient that held inputs start at every communication point dies
+//! out (the held-input cylinder of the bench: 5.24 -> 4.75 internal steps and 8.5 % fewer
+//! instructions per 1 ms step, rejections 0.10 -> 0.12 per step; the motor and the inputs with
+//! slopes within 0.5 %), with every global error of `tests/global_error.rs` within 0.79 x the
+//! tolerance (0.64 x with the smaller). Errors are measured in the RMS
 //! norm of the estimate over `atol_i + rtol max(|x_i|, |x_new_i|)` with `atol_i = rtol *
 //! nominal_i`, the rule of the diffsol path.
 //!
@@ -132,7 +141,10 @@ const MAX_SHRINK: f64 = 0.2;
 /// Hairer's RODAS cuts only within 1.0001. 1.2 measured best over the bench's motions
 /// (`step_probe`: PneumaticMotor 13 % and the held-input cylinder 2 % fewer instructions than
 /// with 1.0001, the PID unchanged; 1.1 and 1.3 between) with every global error of
-/// `tests/global_error.rs` within 0.64 x the tolerance (0.54 x with 1.0001).
+/// `tests/global_error.rs` within 0.64 x the tolerance (0.54 x with 1.0001; measured with the
+/// smaller of the standard and the predictive proposal, and again after the move to the
+/// predictive one alone: 1.1 / 1.2 / 1.3 then 19 356 / 19 176 / 19 068 instructions on the
+/// cylinder, 12 209 / 12 244 / 12 450 with slopes, 70 336 / 70 435 / 70 716 on the motor).
 const LAST_STEP_STRETCH: f64 = 1.2;
 /// Rejections in a row (error test, singular iteration matrix or non-finite stages) after which
 /// the step fails.
@@ -356,7 +368,7 @@ fn steps<M: Model, const N: usize, const ROS4: bool>(
         1e-2 * span
     };
     // State of the controller: whether the last attempt was rejected, the last accepted step and
-    // its error (Gustafsson), rejections in a row.
+    // its error (for the predictive controller), rejections in a row.
     let (mut rejected_last, mut h_accepted, mut err_accepted) = (false, 0.0, 0.0);
     let mut in_a_row = 0;
     // Whether the last attempt failed on a singular matrix or non-finite stages.
@@ -431,6 +443,14 @@ fn steps<M: Model, const N: usize, const ROS4: bool>(
         let quarter = err.sqrt().sqrt();
         let mut h_new = h / (quarter / SAFETY).clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK);
         if err <= 1.0 {
+            if report.steps > 0 {
+                // Gustafsson's predictive controller: the error's trend over the last two
+                // accepted steps, which lets the steps grow as fast as a decaying transient
+                // allows (the standard proposal above assumes the error's factor constant).
+                let predicted =
+                    (h_accepted / h) * (err * err / err_accepted).sqrt().sqrt() / SAFETY;
+                h_new = h / predicted.clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK);
+            }
             if rejected_last {
                 h_new = h_new.min(h);
             }
@@ -439,11 +459,6 @@ fn steps<M: Model, const N: usize, const ROS4: bool>(
                 // the next interval's first step will take a like one, so its size follows this
                 // step's error rather than the smooth steps' after it.
                 report.last_step = h_new;
-            }
-            if report.steps > 0 {
-                let predicted =
-                    (h_accepted / h) * (err * err / err_accepted).sqrt().sqrt() / SAFETY;
-                h_new = h_new.min(h / predicted.clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK));
             }
             h_accepted = h;
             err_accepted = err.max(1e-2);

@@ -91,18 +91,17 @@ impl Method {
     /// `rtol = tolerance * tolerance_factor()` every state at every communication point stays
     /// within `tolerance` times its range of a tight reference (`tests/global_error.rs`: PID
     /// analytic cases, the cylinder's valve-driven motion, the pneumatic motor with its valves
-    /// modulating, at H = 1e-4, 1e-3, 1e-2 s). RODAS4's global error there reaches 13 x its local
-    /// tolerance (measured worst: the cylinder with input slopes at H = 1e-3 s and 1e-6, where
-    /// the spool's slow mode gathers the error of about ten steps), hence 0.05; diffsol's schemes
+    /// modulating, at H = 1e-4, 1e-3, 1e-2 s). RODAS4's global error there reaches 16 x its local
+    /// tolerance (measured worst: the pneumatic motor at H = 1e-2 s and 1e-6, 0.79 x the
+    /// tolerance; the cylinder with input slopes 14 x at H = 1e-2 s and 13 x at 1e-3 s, where the
+    /// spool's slow mode gathers the error of about ten steps), hence 0.05; diffsol's schemes
     /// end up to 25 times their local tolerance off on the PID's derivative kick and hundreds of
     /// times on the pneumatic motor, hence their blanket 1e-3 (with which ESDIRK34 still ends 4-6
     /// x the tolerance off on the motor at 1e-9: `GLOBAL_ERROR_METHOD=esdirk34
     /// GLOBAL_ERROR_REPORT_ONLY=1 cargo test --release --test global_error pneumatic`). ROS4,
-    /// not stiffly accurate, ends up to 48 x its local tolerance off at 0.01 (the cylinder with
-    /// input slopes, H = 1e-3 s, 1e-9); at 0.02 it is 1.09 x the tolerance off twice (the cylinder
-    /// with input slopes at H = 1e-4 s and the motor with hysteresis at H = 1e-2 s, both at
-    /// 1e-9), so 0.01, with which all three models stay within 0.48 x
-    /// (`GLOBAL_ERROR_METHOD=ros4`).
+    /// not stiffly accurate, ends up to 56 x its local tolerance off at 0.01 (the cylinder with
+    /// input slopes, H = 1e-4 s, 1e-9); at 0.02 it is 1.01 x the tolerance off there, so 0.01,
+    /// with which all three models stay within 0.56 x (`GLOBAL_ERROR_METHOD=ros4`).
     pub fn tolerance_factor(self) -> f64 {
         match self {
             Method::Rodas4 => RODAS4_TOLERANCE_FACTOR,
