@@ -288,6 +288,24 @@ impl Jacobian {
         self.data[row * self.cols + col] = value;
     }
 
+    /// Sets the entries of row `row` from column 0 on to `values` (one bounds check for the
+    /// row, where [`Self::set`] checks every entry).
+    ///
+    /// # Panics
+    /// When `row` is not a row or `values` is longer than a row.
+    #[inline]
+    pub fn set_row(&mut self, row: usize, values: &[f64]) {
+        assert!(
+            row < self.rows && values.len() <= self.cols,
+            "row {row} of {} values outside the {} x {} Jacobian",
+            values.len(),
+            self.rows,
+            self.cols
+        );
+        let start = row * self.cols;
+        self.data[start..start + values.len()].copy_from_slice(values);
+    }
+
     /// `out = (df/dx) v`: the square state block (the first `v.len()` rows and columns, the
     /// states') times `v`, as an implicit integrator asks for it; `out[v.len()..]` is left as
     /// it is.

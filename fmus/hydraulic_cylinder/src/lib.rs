@@ -188,9 +188,7 @@ pub fn end_stop(x: f64, v: f64, stroke: f64, k: f64, d: f64) -> (f64, f64, f64) 
 #[inline]
 fn write_rows(jac: &mut Jacobian, first: usize, rows: &[[f64; 8]]) {
     for (r, row) in rows.iter().enumerate() {
-        for (c, value) in row.iter().enumerate() {
-            jac.set(first + r, c, *value);
-        }
+        jac.set_row(first + r, row);
     }
 }
 

@@ -400,13 +400,14 @@ impl PidController {
             track_gain * -(1.0 + c_d),
             track_gain * ff / self.k,
         ];
-        for col in 0..5 {
-            jac.set(0, col, i_rate * (de[col] + track[col]));
-            jac.set(1, col, d_rate * dxd[col]);
-            if outputs {
-                jac.set(2, col, s * dv[col]);
-                jac.set(3, col, dv[col]);
-            }
+        jac.set_row(
+            0,
+            &std::array::from_fn::<f64, 5, _>(|c| i_rate * (de[c] + track[c])),
+        );
+        jac.set_row(1, &dxd.map(|d| d_rate * d));
+        if outputs {
+            jac.set_row(2, &dv.map(|d| s * d));
+            jac.set_row(3, &dv);
         }
     }
 }

@@ -1338,9 +1338,7 @@ impl Model for PneumaticMotor {
         }
         write_state_rows(&e, jac);
         for (k, row) in outputs.iter().enumerate() {
-            for (c, value) in row.iter().enumerate() {
-                jac.set(e.der.len() + k, c, *value);
-            }
+            jac.set_row(e.der.len() + k, row);
         }
         true
     }
@@ -1360,9 +1358,7 @@ impl PneumaticMotor {
 /// Writes the state-derivative rows of the Jacobian from a dual evaluation.
 fn write_state_rows(e: &Eval<Dual>, jac: &mut Jacobian) {
     for (r, d) in e.der.iter().enumerate() {
-        for (c, value) in d.g.iter().enumerate() {
-            jac.set(r, c, *value);
-        }
+        jac.set_row(r, &d.g);
     }
 }
 
