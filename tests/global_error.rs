@@ -250,8 +250,8 @@ fn cylinder_valve_driven_motion() {
 
 /// Beyond the cases: the pneumatic motor, whose efficiency blend switches with the sign
 /// of the power and whose harmonic drive is stiff, at the same bound as the others. RODAS4 (its
-/// integrator) measured worst 0.40 x the tolerance (H = 1e-2 s, 1e-6), with second-order valves
-/// and hysteresis 0.46 x (H = 1e-4 s, 1e-9); diffsol's ESDIRK34, its
+/// integrator) measured worst 0.43 x the tolerance (H = 1e-2 s, 1e-9), with second-order valves
+/// and hysteresis 0.75 x (H = 1e-2 s, 1e-9); diffsol's ESDIRK34, its
 /// integrator before, ended 1.04 x off at 1e-6 and 4-6 x at 1e-9
 /// (`GLOBAL_ERROR_METHOD=esdirk34 GLOBAL_ERROR_REPORT_ONLY=1`).
 #[test]

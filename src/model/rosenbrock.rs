@@ -20,22 +20,24 @@
 //!   an L-stable embedded method too): 4 stages, the fourth evaluated where the third is, so a
 //!   step costs 3 evaluations (a rejected one 2) and one LU; `x_new = x + sum_j m_j k_j`, error
 //!   estimate `sum_j e_j k_j`. Not stiffly accurate: its error estimate is the less faithful of the two
-//!   on the hydraulic models (global errors up to 56 x its local tolerance of 0.01 x the user's,
-//!   `tests/global_error.rs`), so it runs at a tighter local tolerance
+//!   on the hydraulic models (global errors up to 97 x its local tolerance at 0.01 x the user's,
+//!   55 x at 0.005, `tests/global_error.rs`), so it runs at a tighter local tolerance
 //!   ([`super::solver::Method::tolerance_factor`]) and pays for its cheaper steps only where the
 //!   communication step, not the accuracy, sets the step size (the PID).
 //!
-//! The step size follows the standard proposal `h (0.9 / err)^(1/4)` at an interval's first step
-//! and after a rejection, and from an interval's second accepted step on Gustafsson's predictive
-//! controller alone (K. Gustafsson, "Control-theoretic techniques for stepsize selection in
-//! implicit Runge-Kutta methods", ACM TOMS 20, 1994; Hairer and Wanner section IV.8), which
-//! follows the error's trend over the last two accepted steps; `err^(1/4)` is taken as two square
-//! roots. Hairer's codes take the smaller of the two proposals; the predictive one alone lets the
-//! steps grow as fast as the transient that held inputs start at every communication point dies
-//! out (the held-input cylinder of the bench: 5.24 -> 4.75 internal steps and 8.5 % fewer
-//! instructions per 1 ms step, rejections 0.10 -> 0.12 per step; the motor and the inputs with
-//! slopes within 0.5 %), with every global error of `tests/global_error.rs` within 0.79 x the
-//! tolerance (0.64 x with the smaller). Errors are measured in the RMS
+//! The step size follows the standard proposal `0.9 h / err^(1/4)` for an interval's first step
+//! and for the retry after a rejected step. From an interval's second accepted step on it follows
+//! Gustafsson's predictive controller (K. Gustafsson, "Control-theoretic techniques for stepsize
+//! selection in implicit Runge-Kutta methods", ACM TOMS 20, 1994; Hairer and Wanner section
+//! IV.8), which extrapolates the error's trend over the last two accepted steps; `err^(1/4)` is
+//! taken as two square roots. Hairer's codes take the smaller of the two proposals; here the
+//! predictive one is taken alone, so the steps grow as fast as the transient that held inputs
+//! start at every communication point dies out, except after an accepted error below the floor
+//! of 1e-2 (where the floored error would overstate the fall: the smaller of the two then). On
+//! the bench's held-input cylinder: 5.24 -> 4.75 internal steps per 1 ms step (rejections 0.10
+//! both ways), the motor and the inputs with slopes within 1 %; every global error of
+//! `tests/global_error.rs` within 0.75 x the tolerance (0.64 x with the smaller always). Errors
+//! are measured in the RMS
 //! norm of the estimate over `atol_i + rtol max(|x_i|, |x_new_i|)` with `atol_i = rtol *
 //! nominal_i`, the rule of the diffsol path.
 //!
@@ -138,14 +140,18 @@ const MAX_SHRINK: f64 = 0.2;
 /// would be proposed again within the stretch, retried as the same step and rejected the same
 /// way until the rejections in a row run out (and a retry is shorter than the time left anyway,
 /// err > 1 giving h_new < 0.9 h). MATLAB's ode45 stretches by up to 1.1 with the same exception;
-/// Hairer's RODAS cuts only within 1.0001. 1.2 measured best over the bench's motions
-/// (`step_probe`: PneumaticMotor 13 % and the held-input cylinder 2 % fewer instructions than
-/// with 1.0001, the PID unchanged; 1.1 and 1.3 between) with every global error of
-/// `tests/global_error.rs` within 0.64 x the tolerance (0.54 x with 1.0001; measured with the
-/// smaller of the standard and the predictive proposal, and again after the move to the
-/// predictive one alone: 1.1 / 1.2 / 1.3 then 19 356 / 19 176 / 19 068 instructions on the
-/// cylinder, 12 209 / 12 244 / 12 450 with slopes, 70 336 / 70 435 / 70 716 on the motor).
+/// Hairer's RODAS cuts only within 1.0001. Chosen with the smaller of the two step proposals
+/// (see the module's doc): 1.2 measured best over the bench's motions (`step_probe`:
+/// PneumaticMotor 13 % and the held-input cylinder 2 % fewer instructions than with 1.0001, the
+/// PID unchanged; 1.1 and 1.3 between), global errors within 0.64 x the tolerance (0.54 x with
+/// 1.0001). Measured again with the predictive proposal: 1.1 / 1.2 / 1.3 give 19 165 / 18 987 /
+/// 18 881 instructions per 1 ms step on the held-input cylinder, 12 109 / 12 152 / 12 361 with
+/// slopes and 68 458 / 68 568 / 68 851 on the motor; each is best somewhere, 1.2 in the sum (by
+/// 0.03 %), so it stays.
 const LAST_STEP_STRETCH: f64 = 1.2;
+/// Floor of the last accepted error in the predictive controller (Hairer's codes): without it
+/// an error rising from near zero would shrink the next step for a rise that is only relative.
+const ERROR_FLOOR: f64 = 1e-2;
 /// Rejections in a row (error test, singular iteration matrix or non-finite stages) after which
 /// the step fails.
 const MAX_REJECTIONS_IN_A_ROW: usize = 50;
@@ -370,6 +376,7 @@ fn steps<M: Model, const N: usize, const ROS4: bool>(
     // State of the controller: whether the last attempt was rejected, the last accepted step and
     // its error (for the predictive controller), rejections in a row.
     let (mut rejected_last, mut h_accepted, mut err_accepted) = (false, 0.0, 0.0);
+    let mut err_accepted_floored = false;
     let mut in_a_row = 0;
     // Whether the last attempt failed on a singular matrix or non-finite stages.
     let mut not_finite = false;
@@ -441,15 +448,22 @@ fn steps<M: Model, const N: usize, const ROS4: bool>(
             continue;
         };
         let quarter = err.sqrt().sqrt();
-        let mut h_new = h / (quarter / SAFETY).clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK);
+        let proposal = |factor: f64| h / factor.clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK);
+        let mut h_new = proposal(quarter / SAFETY);
         if err <= 1.0 {
             if report.steps > 0 {
                 // Gustafsson's predictive controller: the error's trend over the last two
                 // accepted steps, which lets the steps grow as fast as a decaying transient
                 // allows (the standard proposal above assumes the error's factor constant).
-                let predicted =
-                    (h_accepted / h) * (err * err / err_accepted).sqrt().sqrt() / SAFETY;
-                h_new = h / predicted.clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK);
+                // After a step whose error was below the floor of `err_accepted` the trend is
+                // not known (the floor would overstate the fall), so the smaller of the two.
+                let predictive =
+                    proposal((h_accepted / h) * (err * err / err_accepted).sqrt().sqrt() / SAFETY);
+                h_new = if err_accepted_floored {
+                    h_new.min(predictive)
+                } else {
+                    predictive
+                };
             }
             if rejected_last {
                 h_new = h_new.min(h);
@@ -461,7 +475,8 @@ fn steps<M: Model, const N: usize, const ROS4: bool>(
                 report.last_step = h_new;
             }
             h_accepted = h;
-            err_accepted = err.max(1e-2);
+            err_accepted = err.max(ERROR_FLOOR);
+            err_accepted_floored = err < ERROR_FLOOR;
             rejected_last = false;
             in_a_row = 0;
             report.steps += 1;

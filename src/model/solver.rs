@@ -91,17 +91,20 @@ impl Method {
     /// `rtol = tolerance * tolerance_factor()` every state at every communication point stays
     /// within `tolerance` times its range of a tight reference (`tests/global_error.rs`: PID
     /// analytic cases, the cylinder's valve-driven motion, the pneumatic motor with its valves
-    /// modulating, at H = 1e-4, 1e-3, 1e-2 s). RODAS4's global error there reaches 16 x its local
-    /// tolerance (measured worst: the pneumatic motor at H = 1e-2 s and 1e-6, 0.79 x the
-    /// tolerance; the cylinder with input slopes 14 x at H = 1e-2 s and 13 x at 1e-3 s, where the
-    /// spool's slow mode gathers the error of about ten steps), hence 0.05; diffsol's schemes
+    /// modulating, at H = 1e-4, 1e-3, 1e-2 s). RODAS4's global error there reaches 15 x its local
+    /// tolerance (measured worst: the pneumatic motor with second-order valves and hysteresis at
+    /// H = 1e-2 s and 1e-9, 0.75 x the tolerance; the cylinder with input slopes 14 x at H = 1e-2 s
+    /// and 13 x at 1e-3 s and 1e-6, where the spool's slow mode gathers the error of about ten
+    /// steps), hence 0.05; diffsol's schemes
     /// end up to 25 times their local tolerance off on the PID's derivative kick and hundreds of
     /// times on the pneumatic motor, hence their blanket 1e-3 (with which ESDIRK34 still ends 4-6
     /// x the tolerance off on the motor at 1e-9: `GLOBAL_ERROR_METHOD=esdirk34
     /// GLOBAL_ERROR_REPORT_ONLY=1 cargo test --release --test global_error pneumatic`). ROS4,
-    /// not stiffly accurate, ends up to 56 x its local tolerance off at 0.01 (the cylinder with
-    /// input slopes, H = 1e-4 s, 1e-9); at 0.02 it is 1.01 x the tolerance off there, so 0.01,
-    /// with which all three models stay within 0.56 x (`GLOBAL_ERROR_METHOD=ros4`).
+    /// not stiffly accurate, ends up to 55 x its local tolerance off at 0.005 (the cylinder with
+    /// input slopes, H = 1e-3 s, 1e-9), all three models within 0.28 x the tolerance
+    /// (`GLOBAL_ERROR_METHOD=ros4`); at 0.01 the motor at H = 1e-2 s and 1e-9 ends 0.97 x off
+    /// (97 x), too close to the bound, so 0.005 (the PID, the model on ROS4, then takes 1.06
+    /// internal steps per 1 ms step of the bench instead of 1.05, within 0.06 x the tolerance).
     pub fn tolerance_factor(self) -> f64 {
         match self {
             Method::Rodas4 => RODAS4_TOLERANCE_FACTOR,
@@ -114,7 +117,7 @@ impl Method {
 /// See [`Method::tolerance_factor`].
 const RODAS4_TOLERANCE_FACTOR: f64 = 0.05;
 /// See [`Method::tolerance_factor`].
-const ROS4_TOLERANCE_FACTOR: f64 = 0.01;
+const ROS4_TOLERANCE_FACTOR: f64 = 0.005;
 
 /// One interval of integration: from `t0` to `t1` \[s\] at the local relative tolerance `rtol`
 /// (absolute `rtol * nominal` per state), starting with the internal step `first_step`, with

@@ -404,9 +404,9 @@ impl PidController {
             0,
             &std::array::from_fn::<f64, 5, _>(|c| i_rate * (de[c] + track[c])),
         );
-        jac.set_row(1, &dxd.map(|d| d_rate * d));
+        jac.set_row(1, &dxd.map(|v| d_rate * v));
         if outputs {
-            jac.set_row(2, &dv.map(|d| s * d));
+            jac.set_row(2, &dv.map(|v| s * v));
             jac.set_row(3, &dv);
         }
     }
@@ -430,7 +430,7 @@ impl Model for PidController {
     };
 
     // Three derivative evaluations per internal step instead of RODAS4's six; the communication
-    // step, not the accuracy, sets the PID's steps (1.05 per 1 ms step of the bench, 1.01 with
+    // step, not the accuracy, sets the PID's steps (1.06 per 1 ms step of the bench, 1.01 with
     // RODAS4, at ROS4's tighter local tolerance; tests/global_error.rs).
     const INTEGRATOR: Method = Method::Ros4;
 

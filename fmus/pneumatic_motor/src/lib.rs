@@ -1218,8 +1218,8 @@ impl Model for PneumaticMotor {
     };
 
     // The default RODAS4: within the tolerance of a tight reference at 1e-6 and 1e-9
-    // (`tests/global_error.rs`, worst 0.40 x, 0.46 x with second-order valves and hysteresis),
-    // where diffsol's ESDIRK34 ends 4-6 x off at 1e-9; 4.38 internal steps per 1 ms step of the
+    // (`tests/global_error.rs`, worst 0.43 x, 0.75 x with second-order valves and hysteresis),
+    // where diffsol's ESDIRK34 ends 4-6 x off at 1e-9; 4.37 internal steps per 1 ms step of the
     // bench's motion against ESDIRK34's 18.0 (`cargo bench --bench cs_step`).
 
     fn validate(&self) -> Result<(), String> {
