@@ -270,7 +270,8 @@ fn the_steps_grow_as_fast_as_a_decaying_transient_allows() {
     // eigenvalue 2x from -2000 to -2), from a small first step as after a held input's jump: the
     // error's factor shrinks from step to step, which the predictive controller follows and the
     // standard proposal does not. Attempts over [0, 1] at rtol 1e-4 with the predictive
-    // controller: RODAS4 35, ROS4 40, none rejected; with the smaller of it and the standard
+    // controller: RODAS4 35, ROS4 40, none rejected at any of the three tolerances (one
+    // allowed); with the smaller of it and the standard
     // proposal always (Hairer's codes) 43 and 46. End values within 10 x rtol of the closed form
     // at every tolerance (measured: RODAS4 1.6e-5, 1.1e-7, 9.0e-10; ROS4 9.5e-5, 8.0e-7, 7.3e-9
     // at 1e-4, 1e-6, 1e-8).
@@ -313,14 +314,15 @@ fn steps_grown_from_a_tiny_first_step_are_not_rejected_when_the_error_arrives() 
     // below the controller's floor (1e-2); taking the predictive proposal alone there would
     // overstate the error's fall and overshoot into a rejection (measured: one per case at 1e-6
     // and 1e-8), hence the smaller of the two proposals after a floored error. Measured: no
-    // rejection, end values within 5e-7 / 4e-9 (RODAS4) and 4e-6 / 3e-8 (ROS4) of the closed form.
+    // rejection, end values within 5e-7 / 4e-9 (RODAS4) and 4e-6 / 3e-8 (ROS4) relative of the
+    // closed form.
     for method in METHODS {
         for rtol in [1e-6, 1e-8] {
             for x0 in [-1.0, -10.0] {
                 let mut m = model(x0, 0.0);
                 let interval = Interval::new(0.0, 10.0, rtol).first_step(1e-9);
                 let r = integrate_with(method, &mut m, interval)
-                    .unwrap_or_else(|e| panic!("{method:?} at rtol {rtol:e}: {e}"));
+                    .unwrap_or_else(|e| panic!("{method:?} from x0 = {x0} at rtol {rtol:e}: {e}"));
                 let exact = x0 / (1.0 - x0 * 10.0);
                 assert_eq!(
                     r.rejected, 0,

@@ -19,27 +19,29 @@
 //! - ROS4 with the L-stable coefficient set of Table 7.2 in section IV.7 (`gamma = 0.57282`;
 //!   an L-stable embedded method too): 4 stages, the fourth evaluated where the third is, so a
 //!   step costs 3 evaluations (a rejected one 2) and one LU; `x_new = x + sum_j m_j k_j`, error
-//!   estimate `sum_j e_j k_j`. Not stiffly accurate: its error estimate is the less faithful of the two
-//!   on the hydraulic models (global errors up to 97 x its local tolerance at 0.01 x the user's,
-//!   55 x at 0.005, `tests/global_error.rs`), so it runs at a tighter local tolerance
+//!   estimate `sum_j e_j k_j`. Not stiffly accurate: its error estimate is the less faithful of
+//!   the two on the cylinder and the motor (global errors up to 97 x its local tolerance at
+//!   0.01 x the user's, 55 x at 0.005, `tests/global_error.rs`), so it runs at a tighter local
+//!   tolerance
 //!   ([`super::solver::Method::tolerance_factor`]) and pays for its cheaper steps only where the
 //!   communication step, not the accuracy, sets the step size (the PID).
 //!
-//! The step size follows the standard proposal `0.9 h / err^(1/4)` for an interval's first step
-//! and for the retry after a rejected step. From an interval's second accepted step on it follows
+//! The step size follows the standard proposal `0.9 h / err^(1/4)` after an interval's first
+//! accepted step and for the retry after a step rejected by its error (after a singular matrix or
+//! non-finite stages the retry is 0.2 h). After the second and later accepted steps it follows
 //! Gustafsson's predictive controller (K. Gustafsson, "Control-theoretic techniques for stepsize
 //! selection in implicit Runge-Kutta methods", ACM TOMS 20, 1994; Hairer and Wanner section
 //! IV.8), which extrapolates the error's trend over the last two accepted steps; `err^(1/4)` is
 //! taken as two square roots. Hairer's codes take the smaller of the two proposals; here the
 //! predictive one is taken alone, so the steps grow as fast as the transient that held inputs
-//! start at every communication point dies out, except after an accepted error below the floor
-//! of 1e-2 (where the floored error would overstate the fall: the smaller of the two then). On
-//! the bench's held-input cylinder: 5.24 -> 4.75 internal steps per 1 ms step (rejections 0.10
-//! both ways), the motor and the inputs with slopes within 1 %; every global error of
-//! `tests/global_error.rs` within 0.75 x the tolerance (0.64 x with the smaller always). Errors
-//! are measured in the RMS
-//! norm of the estimate over `atol_i + rtol max(|x_i|, |x_new_i|)` with `atol_i = rtol *
-//! nominal_i`, the rule of the diffsol path.
+//! start at every communication point dies out, except when the earlier of the two accepted
+//! errors it extrapolates from was below the floor of 1e-2 (the floored error would overstate the
+//! fall: the smaller of the two then). On the bench's held-input cylinder: 5.24 -> 4.75
+//! internal steps per 1 ms step (rejections 0.10 both ways), the motor and the inputs with
+//! slopes within 1 %; every global error of `tests/global_error.rs` within 0.75 x the tolerance
+//! (0.64 x with the smaller always). Errors are measured in the RMS norm of the estimate over
+//! `atol_i + rtol max(|x_i|, |x_new_i|)` with `atol_i = rtol * nominal_i`, the rule of the
+//! diffsol path.
 //!
 //! Inputs that follow polynomials (`fmi2SetRealInputDerivatives`) make the derivatives depend on
 //! time: the stages see the inputs at their own times, and `df/dt = df/du du/dt` comes from the
@@ -146,11 +148,13 @@ const MAX_SHRINK: f64 = 0.2;
 /// PID unchanged; 1.1 and 1.3 between), global errors within 0.64 x the tolerance (0.54 x with
 /// 1.0001). Measured again with the predictive proposal: 1.1 / 1.2 / 1.3 give 19 165 / 18 987 /
 /// 18 881 instructions per 1 ms step on the held-input cylinder, 12 109 / 12 152 / 12 361 with
-/// slopes and 68 458 / 68 568 / 68 851 on the motor; each is best somewhere, 1.2 in the sum (by
-/// 0.03 %), so it stays.
+/// slopes and 68 458 / 68 568 / 68 851 on the motor: 1.1 best with slopes and on the motor, 1.3
+/// on the held-input cylinder, 1.2 in the sum (by 0.03 %), so it stays.
 const LAST_STEP_STRETCH: f64 = 1.2;
 /// Floor of the last accepted error in the predictive controller (Hairer's codes): without it
 /// an error rising from near zero would shrink the next step for a rise that is only relative.
+/// When the previous accepted error was below it, the predictive proposal is not taken alone
+/// but only where it is the smaller one (the floored error would overstate the error's fall).
 const ERROR_FLOOR: f64 = 1e-2;
 /// Rejections in a row (error test, singular iteration matrix or non-finite stages) after which
 /// the step fails.
@@ -374,7 +378,8 @@ fn steps<M: Model, const N: usize, const ROS4: bool>(
         1e-2 * span
     };
     // State of the controller: whether the last attempt was rejected, the last accepted step and
-    // its error (for the predictive controller), rejections in a row.
+    // its error (for the predictive controller, floored at ERROR_FLOOR, and whether it was below
+    // the floor), rejections in a row.
     let (mut rejected_last, mut h_accepted, mut err_accepted) = (false, 0.0, 0.0);
     let mut err_accepted_floored = false;
     let mut in_a_row = 0;
@@ -455,8 +460,8 @@ fn steps<M: Model, const N: usize, const ROS4: bool>(
                 // Gustafsson's predictive controller: the error's trend over the last two
                 // accepted steps, which lets the steps grow as fast as a decaying transient
                 // allows (the standard proposal above assumes the error's factor constant).
-                // After a step whose error was below the floor of `err_accepted` the trend is
-                // not known (the floor would overstate the fall), so the smaller of the two.
+                // When the previous accepted error was below ERROR_FLOOR the trend is not known
+                // (the floored error would overstate the fall), so the smaller of the two.
                 let predictive =
                     proposal((h_accepted / h) * (err * err / err_accepted).sqrt().sqrt() / SAFETY);
                 h_new = if err_accepted_floored {
