@@ -55,6 +55,16 @@ fn model(x0: f64, u: f64) -> Riccati {
     Riccati { u, x: x0 }
 }
 
+/// The closed-form solution `x(t) = x0 / (1 - x0 t)` with u = 0, x0 < 0.
+fn closed_form(x0: f64, t: f64) -> f64 {
+    x0 / (1.0 - x0 * t)
+}
+
+/// The relative error of `x` against `exact`.
+fn relative_error(x: f64, exact: f64) -> f64 {
+    ((x - exact) / exact).abs()
+}
+
 /// The fast path's schemes.
 const METHODS: [Method; 2] = [Method::Rodas4, Method::Ros4];
 
@@ -65,8 +75,8 @@ fn the_fast_path_follows_the_closed_form_solution() {
     for method in METHODS {
         let mut m = model(-2.0, 0.0);
         let r = integrate_with(method, &mut m, Interval::new(0.0, 1.0, 1e-10)).unwrap();
-        let exact = -2.0 / 3.0;
-        let error = ((m.x - exact) / exact).abs();
+        let exact = closed_form(-2.0, 1.0);
+        let error = relative_error(m.x, exact);
         println!(
             "{method:?}: x(1) = {}, relative error {error:.1e}, {r:?}",
             m.x
@@ -110,9 +120,9 @@ fn a_rejected_stretched_last_step_is_not_retried_as_it_was() {
             let r = integrate_with(method, &mut m, interval)
                 .unwrap_or_else(|e| panic!("{method:?} at rtol {rtol:e}: {e}"));
             worst = worst.max(r.rejected);
-            let exact = -2.0 / 2.0;
+            let exact = closed_form(-2.0, 0.5);
             assert!(
-                ((m.x - exact) / exact).abs() < 1e3 * rtol,
+                relative_error(m.x, exact) < 1e3 * rtol,
                 "{method:?} at rtol {rtol:e}: x = {}",
                 m.x
             );
@@ -182,7 +192,7 @@ fn the_fast_path_schemes_converge_at_order_4() {
             let r = integrate_with(method, &mut m, interval).unwrap();
             assert_eq!((r.steps, r.rejected), (1, 0), "{method:?}: {r:?}");
         }
-        (m.x + 2.0 / 3.0).abs()
+        (m.x - closed_form(-2.0, 1.0)).abs()
     };
     for method in METHODS {
         let (coarse, fine) = (error(method, 20), error(method, 40));
@@ -281,7 +291,7 @@ fn the_steps_grow_as_fast_as_a_decaying_transient_allows() {
             let interval = Interval::new(0.0, 1.0, rtol).first_step(1e-5);
             let r = integrate_with(method, &mut m, interval)
                 .unwrap_or_else(|e| panic!("{method:?} at rtol {rtol:e}: {e}"));
-            let exact = -1000.0 / 1001.0;
+            let exact = closed_form(-1000.0, 1.0);
             let attempts = r.steps + r.rejected;
             assert!(
                 r.rejected <= 1,
@@ -293,7 +303,7 @@ fn the_steps_grow_as_fast_as_a_decaying_transient_allows() {
                 m.x
             );
             assert!(
-                ((m.x - exact) / exact).abs() < 10.0 * rtol,
+                relative_error(m.x, exact) < 10.0 * rtol,
                 "{method:?} at rtol {rtol:e}: x(1) = {} against {exact}",
                 m.x
             );
@@ -323,14 +333,14 @@ fn steps_grown_from_a_tiny_first_step_are_not_rejected_when_the_error_arrives() 
                 let interval = Interval::new(0.0, 10.0, rtol).first_step(1e-9);
                 let r = integrate_with(method, &mut m, interval)
                     .unwrap_or_else(|e| panic!("{method:?} from x0 = {x0} at rtol {rtol:e}: {e}"));
-                let exact = x0 / (1.0 - x0 * 10.0);
+                let exact = closed_form(x0, 10.0);
                 assert_eq!(
                     r.rejected, 0,
                     "{method:?} from x0 = {x0} at rtol {rtol:e}: {} rejections in {} steps",
                     r.rejected, r.steps
                 );
                 assert!(
-                    ((m.x - exact) / exact).abs() < 10.0 * rtol,
+                    relative_error(m.x, exact) < 10.0 * rtol,
                     "{method:?} from x0 = {x0} at rtol {rtol:e}: x(10) = {} against {exact}",
                     m.x
                 );
