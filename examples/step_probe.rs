@@ -12,8 +12,10 @@
 //! tables of one period and the first steps' start-up amount to well under 1 % at 20 000
 //! steps). Models: `pid`, `cylinder`,
 //! `pneumatic`; `--slopes` hands the inputs' first derivatives over before each step
-//! (`fmi2SetRealInputDerivatives`, PID and cylinder). It also prints the wall time per step,
-//! which on a shared machine is only a rough figure (the bench gives the timings).
+//! (`fmi2SetRealInputDerivatives`, PID and cylinder); `--calls-only` leaves `fmi2DoStep` out, so
+//! what remains is the cost of the calls around the step (the inputs set, the output evaluated
+//! and read). It also prints the wall time per step, which on a shared machine is only a rough
+//! figure (the bench gives the timings).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -48,6 +50,7 @@ fn run<M: Model, const N: usize>(
     rates: Option<&dyn Fn(f64) -> [f64; N]>,
     output: u32,
     steps: usize,
+    calls_only: bool,
 ) -> f64 {
     let log = LogSink::new(false);
     let orders = [1; N];
@@ -75,7 +78,9 @@ fn run<M: Model, const N: usize>(
                 );
                 assert_eq!(status, fmi2Status::fmi2OK);
             }
-            assert_eq!(x::do_step::<M>(c, t, H, 1), fmi2Status::fmi2OK);
+            if !calls_only {
+                assert_eq!(x::do_step::<M>(c, t, H, 1), fmi2Status::fmi2OK);
+            }
             t += H;
             x::get_real::<M>(c, &output, 1, &mut y);
             black_box(y);
@@ -88,8 +93,9 @@ fn run<M: Model, const N: usize>(
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let slopes = args.iter().any(|a| a == "--slopes");
+    let calls_only = args.iter().any(|a| a == "--calls-only");
     let positional: Vec<&String> = args.iter().filter(|a| !a.starts_with("--")).collect();
-    let usage = "usage: step_probe pid|cylinder|pneumatic [steps] [--slopes]";
+    let usage = "usage: step_probe pid|cylinder|pneumatic [steps] [--slopes] [--calls-only]";
     let model = positional.first().map(|s| s.as_str()).expect(usage);
     let steps: usize = positional
         .get(1)
@@ -106,6 +112,7 @@ fn main() {
                 slopes.then_some(&pid_rates as &dyn Fn(f64) -> [f64; 2]),
                 Pid::VR_Y,
                 steps,
+                calls_only,
             )
         }
         ("cylinder", _) => run::<Cyl, 3>(
@@ -115,6 +122,7 @@ fn main() {
             slopes.then_some(&motion_rates as &dyn Fn(f64) -> [f64; 3]),
             Cyl::VR_FORCE,
             steps,
+            calls_only,
         ),
         ("pneumatic", false) => run::<Pm, 4>(
             &[],
@@ -123,14 +131,20 @@ fn main() {
             None,
             Pm::VR_TAU,
             steps,
+            calls_only,
         ),
         ("pneumatic", true) => panic!("--slopes is for pid and cylinder"),
         _ => panic!("{usage}"),
     };
     let per_step = clock.elapsed().as_secs_f64() / steps as f64;
     println!(
-        "{model}{}: {steps} steps of 1 ms, last output {y:e}, {:.3} us per step (wall time)",
+        "{model}{}{}: {steps} steps of 1 ms, last output {y:e}, {:.3} us per step (wall time)",
         if slopes { " with input slopes" } else { "" },
+        if calls_only {
+            ", the calls around fmi2DoStep only"
+        } else {
+            ""
+        },
         per_step * 1e6
     );
 }
