@@ -10,7 +10,7 @@
 //!
 //! The instruction total over `steps` is the cost of one step (the instantiation, the input
 //! tables of one period and the first steps' start-up amount to well under 1 % at 20 000
-//! steps). Models: `pid`, `cylinder`,
+//! steps; about 1 % of `--calls-only`'s). Models: `pid`, `cylinder`,
 //! `pneumatic`; `--slopes` hands the inputs' first derivatives over before each step
 //! (`fmi2SetRealInputDerivatives`, PID and cylinder); `--calls-only` leaves `fmi2DoStep` out, so
 //! what remains is the cost of the calls around the step (the inputs set, the output evaluated
