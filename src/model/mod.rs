@@ -306,6 +306,17 @@ impl Jacobian {
         self.data[start..start + values.len()].copy_from_slice(values);
     }
 
+    /// Sets rows `first`, `first + 1`, ... to `rows`, each as [`Self::set_row`] does.
+    ///
+    /// # Panics
+    /// When a row is outside the Jacobian or longer than a row.
+    #[inline]
+    pub fn set_rows<const C: usize>(&mut self, first: usize, rows: &[[f64; C]]) {
+        for (r, row) in rows.iter().enumerate() {
+            self.set_row(first + r, row);
+        }
+    }
+
     /// `out = (df/dx) v`: the square state block (the first `v.len()` rows and columns, the
     /// states') times `v`, as an implicit integrator asks for it; `out[v.len()..]` is left as
     /// it is.

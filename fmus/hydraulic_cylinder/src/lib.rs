@@ -184,14 +184,6 @@ pub fn end_stop(x: f64, v: f64, stroke: f64, k: f64, d: f64) -> (f64, f64, f64) 
     }
 }
 
-/// Writes `rows` (gradients over the eight Jacobian columns) into `jac` from row `first` on.
-#[inline]
-fn write_rows(jac: &mut Jacobian, first: usize, rows: &[[f64; 8]]) {
-    for (r, row) in rows.iter().enumerate() {
-        jac.set_row(first + r, row);
-    }
-}
-
 /// Smooth factor in [0, 1] that stops a falling pressure at the vapour pressure, and its slope.
 #[inline]
 fn cavitation_factor(p: f64, p_floor: f64) -> (f64, f64) {
@@ -1048,7 +1040,7 @@ impl Model for HydraulicCylinder {
     }
 
     fn state_jacobian(&self, _time: f64, jac: &mut Jacobian) -> bool {
-        write_rows(jac, 0, &self.eval::<false>().d_der);
+        jac.set_rows(0, &self.eval::<false>().d_der);
         true
     }
 
@@ -1060,7 +1052,7 @@ impl Model for HydraulicCylinder {
     ) -> bool {
         let e = self.eval::<false>();
         dx.copy_from_slice(&e.der);
-        write_rows(jac, 0, &e.d_der);
+        jac.set_rows(0, &e.d_der);
         true
     }
 
@@ -1078,7 +1070,7 @@ impl Model for HydraulicCylinder {
         let outputs = Self::VARIABLES
             .iter()
             .filter(|v| v.kind == VariableType::Real && v.causality == Causality::Output);
-        write_rows(jac, 0, &e.d_der);
+        jac.set_rows(0, &e.d_der);
         for (k, v) in outputs.enumerate() {
             let row = match v.value_reference {
                 Self::VR_FORCE => e.d_force,
@@ -1091,7 +1083,7 @@ impl Model for HydraulicCylinder {
                 Self::VR_K_H => e.d_k_h,
                 _ => return false,
             };
-            write_rows(jac, e.d_der.len() + k, &[row]);
+            jac.set_row(e.d_der.len() + k, &row);
         }
         true
     }

@@ -1337,9 +1337,7 @@ impl Model for PneumaticMotor {
             });
         }
         write_state_rows(&e, jac);
-        for (k, row) in outputs.iter().enumerate() {
-            jac.set_row(e.der.len() + k, row);
-        }
+        jac.set_rows(e.der.len(), &outputs);
         true
     }
 }
