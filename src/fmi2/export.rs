@@ -49,20 +49,17 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
         .unwrap_or_else(|| "unknown panic".into())
 }
 
-/// What the panic hook needs to know of a thread: how many FMI calls of it are inside
-/// [`catch_panic`] now, and the message and location of the last panic caught inside one.
-struct FmiCalls {
-    depth: Cell<u32>,
-    caught_panic: Cell<Option<String>>,
-}
-
+// What the panic hook needs to know of a thread: how many of its FMI calls are inside
+// [`catch_panic`] now, and the message and location of the last panic caught inside one. The
+// two `Cell`s without a destructor are plain thread-locals, read and written at every FMI call
+// without the state check (and lazy destructor registration) of a thread-local with a
+// destructor, and they stay readable while the thread's other locals are destroyed; the
+// message, which has one, is touched only when a panic was recorded (about 7 % of the PID's
+// 1 ms step went to that check at every call; `step_probe`).
 thread_local! {
-    static FMI_CALLS: FmiCalls = const {
-        FmiCalls {
-            depth: Cell::new(0),
-            caught_panic: Cell::new(None),
-        }
-    };
+    static FMI_DEPTH: Cell<u32> = const { Cell::new(0) };
+    static PANIC_RECORDED: Cell<bool> = const { Cell::new(false) };
+    static CAUGHT_PANIC: Cell<Option<String>> = const { Cell::new(None) };
 }
 
 /// Installs (once per binary) the panic hook: a panic inside an FMI call prints nothing on the
@@ -76,10 +73,13 @@ thread_local! {
 /// panics) aborts the process, as Rust always does.
 fn install_panic_hook() {
     static HOOK: Once = Once::new();
+    if HOOK.is_completed() {
+        return;
+    }
     HOOK.call_once(|| {
         let previous = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {
-            if FMI_CALLS.try_with(|c| c.depth.get()).unwrap_or(0) == 0 {
+            if FMI_DEPTH.get() == 0 {
                 return previous(info);
             }
             let location = info
@@ -87,7 +87,12 @@ fn install_panic_hook() {
                 .map(|l| format!(" (at {}:{})", l.file(), l.line()))
                 .unwrap_or_default();
             let text = format!("{}{location}", panic_text(info.payload()));
-            let _ = FMI_CALLS.try_with(|c| c.caught_panic.replace(Some(text)));
+            // Not kept (the message then comes from the payload, without its location) when
+            // the thread's locals with destructors are gone: a call from another
+            // thread-local's destructor.
+            if CAUGHT_PANIC.try_with(|c| c.replace(Some(text))).is_ok() {
+                PANIC_RECORDED.set(true);
+            }
         }));
     });
 }
@@ -99,32 +104,18 @@ fn catch_panic<R>(f: impl FnOnce() -> R + UnwindSafe) -> Result<R, String> {
     if !std::thread::panicking() {
         install_panic_hook();
     }
-    // `None` when the thread's locals are gone (a call from another thread-local's
-    // destructor): the panic is still caught, its message kept, but the hook, finding no depth,
-    // hands it to the hook before it (which may print it) and its location is not recorded.
-    let depth = FMI_CALLS
-        .try_with(|calls| {
-            let depth = calls.depth.get();
-            calls.depth.set(depth + 1);
-            depth
-        })
-        .ok();
+    let depth = FMI_DEPTH.get();
+    FMI_DEPTH.set(depth + 1);
     let result = catch_unwind(f);
+    FMI_DEPTH.set(depth);
     // The hook's record of a panic caught here; the outermost call also drops a stale one (a
     // panic the model caught itself).
-    let recorded = depth.and_then(|depth| {
-        FMI_CALLS
-            .try_with(|calls| {
-                calls.depth.set(depth);
-                if result.is_err() || depth == 0 {
-                    calls.caught_panic.take()
-                } else {
-                    None
-                }
-            })
-            .ok()
-            .flatten()
-    });
+    let recorded = if PANIC_RECORDED.get() && (result.is_err() || depth == 0) {
+        PANIC_RECORDED.set(false);
+        CAUGHT_PANIC.try_with(Cell::take).ok().flatten()
+    } else {
+        None
+    };
     result.map_err(|payload| recorded.unwrap_or_else(|| panic_text(&*payload)))
 }
 
