@@ -50,16 +50,30 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 }
 
 // What the panic hook needs to know of a thread: how many of its FMI calls are inside
-// [`catch_panic`] now, and the message and location of the last panic caught inside one. The
-// two `Cell`s without a destructor are plain thread-locals, read and written at every FMI call
-// without the state check (and lazy destructor registration) of a thread-local with a
-// destructor, and they stay readable while the thread's other locals are destroyed; the
-// message, which has one, is touched only when a panic was recorded (about 7 % of the PID's
-// 1 ms step went to that check at every call; `step_probe`).
+// [`catch_panic`] now, and the message and location of the last panic caught inside one. On
+// targets with native thread-locals (Linux) the two `Cell`s without a destructor are plain
+// thread-local statics, read and written at every FMI call without the state check (and lazy
+// destructor registration) of a thread-local with a destructor, and they stay readable while
+// the thread's other locals are destroyed (elsewhere, as in the Windows binaries, they live
+// under OS keys and are read through `try_with`, [`tls_get`]); the message, which has a
+// destructor, is touched only when a panic was recorded. The per-call bookkeeping this replaced
+// took about 7 % of the PID's 1 ms step (`step_probe`; criterion does not resolve the gain on
+// this machine).
 thread_local! {
     static FMI_DEPTH: Cell<u32> = const { Cell::new(0) };
     static PANIC_RECORDED: Cell<bool> = const { Cell::new(false) };
     static CAUGHT_PANIC: Cell<Option<String>> = const { Cell::new(None) };
+}
+
+/// Reads a flag or counter of the thread; the default where the thread-local is not accessible
+/// (on targets without native thread-locals, while its own destructor runs), never a panic.
+fn tls_get<T: Copy>(key: &'static std::thread::LocalKey<Cell<T>>, default: T) -> T {
+    key.try_with(Cell::get).unwrap_or(default)
+}
+
+/// Sets a flag or counter of the thread where it is accessible (see [`tls_get`]).
+fn tls_set<T: Copy>(key: &'static std::thread::LocalKey<Cell<T>>, value: T) {
+    let _ = key.try_with(|c| c.set(value));
 }
 
 /// Installs (once per binary) the panic hook: a panic inside an FMI call prints nothing on the
@@ -73,13 +87,10 @@ thread_local! {
 /// panics) aborts the process, as Rust always does.
 fn install_panic_hook() {
     static HOOK: Once = Once::new();
-    if HOOK.is_completed() {
-        return;
-    }
     HOOK.call_once(|| {
         let previous = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {
-            if FMI_DEPTH.get() == 0 {
+            if tls_get(&FMI_DEPTH, 0) == 0 {
                 return previous(info);
             }
             let location = info
@@ -91,7 +102,7 @@ fn install_panic_hook() {
             // the thread's locals with destructors are gone: a call from another
             // thread-local's destructor.
             if CAUGHT_PANIC.try_with(|c| c.replace(Some(text))).is_ok() {
-                PANIC_RECORDED.set(true);
+                tls_set(&PANIC_RECORDED, true);
             }
         }));
     });
@@ -104,19 +115,25 @@ fn catch_panic<R>(f: impl FnOnce() -> R + UnwindSafe) -> Result<R, String> {
     if !std::thread::panicking() {
         install_panic_hook();
     }
-    let depth = FMI_DEPTH.get();
-    FMI_DEPTH.set(depth + 1);
+    let depth = tls_get(&FMI_DEPTH, 0);
+    tls_set(&FMI_DEPTH, depth + 1);
     let result = catch_unwind(f);
-    FMI_DEPTH.set(depth);
+    tls_set(&FMI_DEPTH, depth);
     // The hook's record of a panic caught here; the outermost call also drops a stale one (a
     // panic the model caught itself).
-    let recorded = if PANIC_RECORDED.get() && (result.is_err() || depth == 0) {
-        PANIC_RECORDED.set(false);
+    let recorded = if tls_get(&PANIC_RECORDED, false) && (result.is_err() || depth == 0) {
+        tls_set(&PANIC_RECORDED, false);
         CAUGHT_PANIC.try_with(Cell::take).ok().flatten()
     } else {
         None
     };
-    result.map_err(|payload| recorded.unwrap_or_else(|| panic_text(&*payload)))
+    result.map_err(|payload| {
+        // A record is this panic's only if it has its message: a panic that skipped the hook
+        // (`resume_unwind`) after one the model caught itself in the same call would otherwise
+        // be reported with the caught one's message.
+        let text = panic_text(&*payload);
+        recorded.filter(|r| r.starts_with(&text)).unwrap_or(text)
+    })
 }
 
 /// Runs `body` on the instance behind `c` after the null and call-sequence checks.

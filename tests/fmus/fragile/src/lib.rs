@@ -1,5 +1,7 @@
 //! `Fragile`, a test FMU: der(x) = -k x, which panics when its input `trigger` exceeds 10 (a
-//! stand-in for a model bug) and returns NaN below -10 (a model leaving its domain). It checks
+//! stand-in for a model bug) and returns NaN below -10 (a model leaving its domain). Above 100
+//! it catches a panic of its own instead (and goes on), above 1000 it then unwinds with
+//! `resume_unwind`, which skips the panic hook. It checks
 //! the adapter's panic guard and panic hook in process (`tests/panic_guard.rs`) and through the C
 //! ABI of its Linux and Windows binaries (`tests/crosscheck/test_platforms.py`). Not shipped.
 
@@ -22,7 +24,7 @@ pub struct Fragile {
         causality = "input",
         unit = "1",
         start = 0.0,
-        description = "panics above 10, NaN derivative below -10"
+        description = "panics above 10, NaN derivative below -10; above 100 catches a panic of its own, above 1000 then unwinds past the panic hook"
     )]
     trigger: f64,
     #[var(
@@ -45,11 +47,19 @@ impl Model for Fragile {
         default_experiment: (0.0, 1.0, 0.1),
     };
     fn derivatives(&self, _t: f64, dx: &mut [f64]) {
-        assert!(
-            self.trigger <= 10.0,
-            "trigger = {} went above 10",
-            self.trigger
-        );
+        if self.trigger > 100.0 {
+            let caught = std::panic::catch_unwind(|| panic!("caught by the model"));
+            assert!(caught.is_err());
+            if self.trigger > 1000.0 {
+                std::panic::resume_unwind(Box::new("resumed past the hook"));
+            }
+        } else {
+            assert!(
+                self.trigger <= 10.0,
+                "trigger = {} went above 10",
+                self.trigger
+            );
+        }
         dx[0] = if self.trigger < -10.0 {
             f64::NAN
         } else {
