@@ -36,8 +36,8 @@ fn a_panic_becomes_fmi2_fatal() {
 }
 
 /// The panic hook records every panic inside an FMI call, also one the model catches itself: that
-/// record must not become the message of a later panic, neither in a later call nor in the same
-/// call when the later panic skips the hook (`resume_unwind`).
+/// record must not become the message of a later panic that skips the hook (`resume_unwind`),
+/// neither in a later call nor in the same call.
 #[test]
 fn a_panic_the_model_caught_itself_is_not_reported_as_another() {
     let f = Fmu::<Fragile>::initialized(true, &[], &[]);
@@ -47,11 +47,11 @@ fn a_panic_the_model_caught_itself_is_not_reported_as_another() {
         fmi2OK,
         "a panic the model caught itself fails nothing"
     );
-    assert_eq!(f.set("trigger", 20.0), fmi2OK);
+    assert_eq!(f.set("trigger", 75.0), fmi2OK);
     assert_eq!(f.step(0.1, 0.1), fmi2Fatal);
     let m = f.last_message();
     assert!(
-        m.contains("trigger = 20 went above 10 (at ") && !m.contains("caught by the model"),
+        m.contains("internal error (panic): resumed past the hook") && !m.contains("caught by"),
         "{m}"
     );
 
@@ -61,6 +61,16 @@ fn a_panic_the_model_caught_itself_is_not_reported_as_another() {
     let m = f.last_message();
     assert!(
         m.contains("internal error (panic): resumed past the hook") && !m.contains("caught by"),
+        "{m}"
+    );
+
+    // A panic through the hook keeps its location.
+    let f = Fmu::<Fragile>::initialized(true, &[], &[]);
+    assert_eq!(f.set("trigger", 20.0), fmi2OK);
+    assert_eq!(f.step(0.0, 0.1), fmi2Fatal);
+    let m = f.last_message();
+    assert!(
+        m.contains("trigger = 20 went above 10 (at tests/fmus/fragile/src/lib.rs:"),
         "{m}"
     );
 }

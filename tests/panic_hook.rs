@@ -56,9 +56,19 @@ fn panics_inside_fmi_calls_go_to_the_logger_and_others_to_the_host_hook() {
     })
     .join()
     .expect("the thread ran");
-    let (status, message) = rx.recv().expect("the destructor's report");
-    assert_eq!(status, fmi2Fatal, "{message}");
+    let (set, status, messages) = rx.recv().expect("the destructor's report");
+    let message = messages.last().cloned().unwrap_or_default();
+    assert_eq!((set, status), (fmi2OK, fmi2Fatal), "{messages:?}");
     assert!(message.contains("trigger = 20 went above 10"), "{message}");
+    // Pins the order the check above relies on: Rust's thread-local destructors run in reverse
+    // order of registration on Linux, so the message's thread-local is gone in `LATE`'s
+    // destructor and the location is lost. Were it not, the test would pass with the guard of
+    // 499ee26 too (whose depth sat in the same destroyed thread-local).
+    #[cfg(target_os = "linux")]
+    assert!(
+        !message.contains("(at "),
+        "the panic message's thread-local outlived LATE: {message}"
+    );
     assert_eq!(
         HOST_HOOK_CALLS.load(Ordering::SeqCst),
         1,
@@ -71,18 +81,21 @@ fn panics_inside_fmi_calls_go_to_the_logger_and_others_to_the_host_hook() {
 /// channel that reports the step's status and last message.
 struct Late(RefCell<Option<LateStep>>);
 
-type LateStep = (Fmu<Fragile>, Sender<(fmi2Status, String)>);
+/// The instance and the channel for the status of setting `trigger`, of the step and the log.
+type LateStep = (Fmu<Fragile>, Sender<(fmi2Status, fmi2Status, Vec<String>)>);
 
 thread_local! {
     static LATE: Late = const { Late(RefCell::new(None)) };
 }
 
+// Nothing here may panic: a panic in a thread-local's destructor aborts the test process.
 impl Drop for Late {
     fn drop(&mut self) {
         if let Some((f, tx)) = self.0.borrow_mut().take() {
-            assert_eq!(f.set("trigger", 20.0), fmi2OK);
+            let set = f.set("trigger", 20.0);
             let status = f.step(0.0, 0.1);
-            let _ = tx.send((status, f.last_message()));
+            let messages = f.log.take().into_iter().map(|r| r.message).collect();
+            let _ = tx.send((set, status, messages));
         }
     }
 }

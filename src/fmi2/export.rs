@@ -62,11 +62,18 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 thread_local! {
     static FMI_DEPTH: Cell<u32> = const { Cell::new(0) };
     static PANIC_RECORDED: Cell<bool> = const { Cell::new(false) };
-    static CAUGHT_PANIC: Cell<Option<String>> = const { Cell::new(None) };
+    static CAUGHT_PANIC: Cell<Option<CaughtPanic>> = const { Cell::new(None) };
 }
 
+/// A panic's message and its location (` (at file:line)`, empty when unknown), as the hook saw
+/// it.
+type CaughtPanic = (String, String);
+
+/// The panic hook's installation (once per binary, [`install_panic_hook`]).
+static HOOK: Once = Once::new();
+
 /// Reads a flag or counter of the thread; the default where the thread-local is not accessible
-/// (on targets without native thread-locals, while its own destructor runs), never a panic.
+/// (on targets without native thread-locals, during or after its destruction), never a panic.
 fn tls_get<T: Copy>(key: &'static std::thread::LocalKey<Cell<T>>, default: T) -> T {
     key.try_with(Cell::get).unwrap_or(default)
 }
@@ -86,7 +93,6 @@ fn tls_set<T: Copy>(key: &'static std::thread::LocalKey<Cell<T>>, value: T) {
 /// the first FMI call (one set later replaces it). A panic while unwinding (a `Drop` that
 /// panics) aborts the process, as Rust always does.
 fn install_panic_hook() {
-    static HOOK: Once = Once::new();
     HOOK.call_once(|| {
         let previous = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {
@@ -97,11 +103,11 @@ fn install_panic_hook() {
                 .location()
                 .map(|l| format!(" (at {}:{})", l.file(), l.line()))
                 .unwrap_or_default();
-            let text = format!("{}{location}", panic_text(info.payload()));
+            let caught = (panic_text(info.payload()), location);
             // Not kept (the message then comes from the payload, without its location) when
             // the thread's locals with destructors are gone: a call from another
             // thread-local's destructor.
-            if CAUGHT_PANIC.try_with(|c| c.replace(Some(text))).is_ok() {
+            if CAUGHT_PANIC.try_with(|c| c.replace(Some(caught))).is_ok() {
                 tls_set(&PANIC_RECORDED, true);
             }
         }));
@@ -112,7 +118,7 @@ fn install_panic_hook() {
 /// never printed).
 fn catch_panic<R>(f: impl FnOnce() -> R + UnwindSafe) -> Result<R, String> {
     // `set_hook` may not be called while this thread unwinds (a host calling from a `Drop`).
-    if !std::thread::panicking() {
+    if !HOOK.is_completed() && !std::thread::panicking() {
         install_panic_hook();
     }
     let depth = tls_get(&FMI_DEPTH, 0);
@@ -128,11 +134,18 @@ fn catch_panic<R>(f: impl FnOnce() -> R + UnwindSafe) -> Result<R, String> {
         None
     };
     result.map_err(|payload| {
+        let text = panic_text(&*payload);
+        // A payload's destructor may panic too; here, outside `catch_unwind`, that would abort
+        // the host. A panic ends the instance, so the leak is one per instance at most.
+        std::mem::forget(payload);
         // A record is this panic's only if it has its message: a panic that skipped the hook
         // (`resume_unwind`) after one the model caught itself in the same call would otherwise
-        // be reported with the caught one's message.
-        let text = panic_text(&*payload);
-        recorded.filter(|r| r.starts_with(&text)).unwrap_or(text)
+        // be reported with the caught one's message (one with the same message lends its
+        // location; a panic caught by a `Drop` while this one unwound leaves this one without).
+        match recorded {
+            Some((message, location)) if message == text => message + &location,
+            _ => text,
+        }
     })
 }
 

@@ -1,9 +1,10 @@
 //! `Fragile`, a test FMU: der(x) = -k x, which panics when its input `trigger` exceeds 10 (a
-//! stand-in for a model bug) and returns NaN below -10 (a model leaving its domain). Above 100
-//! it catches a panic of its own instead (and goes on), above 1000 it then unwinds with
-//! `resume_unwind`, which skips the panic hook. It checks
-//! the adapter's panic guard and panic hook in process (`tests/panic_guard.rs`) and through the C
-//! ABI of its Linux and Windows binaries (`tests/crosscheck/test_platforms.py`). Not shipped.
+//! stand-in for a model bug) and returns NaN below -10 (a model leaving its domain). Above 50 it
+//! unwinds with `resume_unwind` instead, which skips the panic hook; above 100 it catches a panic
+//! of its own (and goes on), and above 1000 then unwinds with `resume_unwind`. It checks the
+//! adapter's panic guard and panic hook in process (`tests/panic_guard.rs`,
+//! `tests/panic_hook.rs`) and through the C ABI of its Linux and Windows binaries
+//! (`tests/crosscheck/test_platforms.py`). Not shipped.
 
 use exosim::model::{Model, ModelInfo};
 use exosim::ModelInterface;
@@ -24,7 +25,7 @@ pub struct Fragile {
         causality = "input",
         unit = "1",
         start = 0.0,
-        description = "panics above 10, NaN derivative below -10; above 100 catches a panic of its own, above 1000 then unwinds past the panic hook"
+        description = "panics above 10, NaN derivative below -10; above 50 unwinds past the panic hook, above 100 catches a panic of its own, above 1000 then unwinds past the hook"
     )]
     trigger: f64,
     #[var(
@@ -47,12 +48,15 @@ impl Model for Fragile {
         default_experiment: (0.0, 1.0, 0.1),
     };
     fn derivatives(&self, _t: f64, dx: &mut [f64]) {
+        let past_the_hook = || std::panic::resume_unwind(Box::new("resumed past the hook"));
         if self.trigger > 100.0 {
             let caught = std::panic::catch_unwind(|| panic!("caught by the model"));
             assert!(caught.is_err());
             if self.trigger > 1000.0 {
-                std::panic::resume_unwind(Box::new("resumed past the hook"));
+                past_the_hook();
             }
+        } else if self.trigger > 50.0 {
+            past_the_hook();
         } else {
             assert!(
                 self.trigger <= 10.0,
