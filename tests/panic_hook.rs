@@ -44,7 +44,8 @@ fn panics_inside_fmi_calls_go_to_the_logger_and_others_to_the_host_hook() {
     );
 
     // An FMI call from a thread-local's destructor, after the adapter's own thread-locals of the
-    // thread may be gone: the panic is still caught, logged and kept from the host's hook.
+    // thread may be gone: the panic is still caught and logged and, where the call depth is a
+    // native thread-local (Linux), kept from the host's hook.
     let (tx, rx) = std::sync::mpsc::channel();
     std::thread::spawn(move || {
         LATE.with(|late| *late.0.borrow_mut() = Some((Fmu::initialized(true, &[], &[]), tx)));
@@ -65,20 +66,22 @@ fn panics_inside_fmi_calls_go_to_the_logger_and_others_to_the_host_hook() {
     // destructor and the location is lost. Were it not, the test would pass with the guard of
     // 499ee26 too (whose depth sat in the same destroyed thread-local).
     #[cfg(target_os = "linux")]
-    assert!(
-        !message.contains("(at "),
-        "the panic message's thread-local outlived LATE: {message}"
-    );
-    assert_eq!(
-        HOST_HOOK_CALLS.load(Ordering::SeqCst),
-        1,
-        "the host's hook saw a panic inside an FMI call made from a thread-local's destructor"
-    );
+    {
+        assert!(
+            !message.contains("(at "),
+            "the panic message's thread-local outlived LATE: {message}"
+        );
+        assert_eq!(
+            HOST_HOOK_CALLS.load(Ordering::SeqCst),
+            1,
+            "the host's hook saw a panic inside an FMI call made from a thread-local's destructor"
+        );
+    }
     let _ = std::panic::take_hook();
 }
 
 /// A `Fragile` instance stepped into its panic by the destructor of a thread-local, with the
-/// channel that reports the step's status and last message.
+/// channel that reports the status of setting its trigger, the step's status and the log.
 struct Late(RefCell<Option<LateStep>>);
 
 /// The instance and the channel for the status of setting `trigger`, of the step and the log.

@@ -41,12 +41,15 @@ fn tag_of<M: Model>(magic: u64) -> Tag {
     Tag::of::<M>(magic)
 }
 
+/// The text of a panic whose payload is neither `&str` nor `String`.
+const UNKNOWN_PANIC: &str = "unknown panic";
+
 fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
     payload
         .downcast_ref::<&str>()
         .map(|s| s.to_string())
         .or_else(|| payload.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".into())
+        .unwrap_or_else(|| UNKNOWN_PANIC.into())
 }
 
 // What the panic hook needs to know of a thread: how many of its FMI calls are inside
@@ -136,14 +139,18 @@ fn catch_panic<R>(f: impl FnOnce() -> R + UnwindSafe) -> Result<R, String> {
     result.map_err(|payload| {
         let text = panic_text(&*payload);
         // A payload's destructor may panic too; here, outside `catch_unwind`, that would abort
-        // the host. A panic ends the instance, so the leak is one per instance at most.
+        // the host. Leaked instead: one payload per caught panic (a model bug), each of which
+        // ends its instance or its fmi2Instantiate or fmi2FreeInstance call.
         std::mem::forget(payload);
         // A record is this panic's only if it has its message: a panic that skipped the hook
         // (`resume_unwind`) after one the model caught itself in the same call would otherwise
         // be reported with the caught one's message (one with the same message lends its
-        // location; a panic caught by a `Drop` while this one unwound leaves this one without).
+        // location, which is why payloads without a text never match; a panic caught by a
+        // `Drop` while this one unwound leaves this one without).
         match recorded {
-            Some((message, location)) if message == text => message + &location,
+            Some((message, location)) if message == text && text != UNKNOWN_PANIC => {
+                message + &location
+            }
             _ => text,
         }
     })
