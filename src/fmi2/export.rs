@@ -9,7 +9,7 @@ use std::cell::Cell;
 use std::ffi::{c_char, c_int, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe, UnwindSafe};
 use std::ptr;
-use std::sync::Once;
+use std::sync::{Once, OnceLock};
 
 use super::abi::*;
 pub use super::instance::Mode;
@@ -75,6 +75,13 @@ type CaughtPanic = (String, String);
 /// The panic hook's installation (once per binary, [`install_panic_hook`]).
 static HOOK: Once = Once::new();
 
+/// The hook that was there before ours, which panics outside FMI calls go to. Kept in a static
+/// rather than captured by our hook, which then captures nothing and takes no heap memory: a
+/// host that unloads the FMU's binary (`dlclose`) would lose that memory (valgrind: 16 bytes
+/// definitely lost per binary; the default hook before ours is a function, no memory either).
+type PanicHook = Box<dyn Fn(&std::panic::PanicHookInfo<'_>) + Sync + Send + 'static>;
+static PREVIOUS_HOOK: OnceLock<PanicHook> = OnceLock::new();
+
 /// Reads a flag or counter of the thread; the default where the thread-local is not accessible
 /// (on targets without native thread-locals, during or after its destruction), never a panic.
 fn tls_get<T: Copy>(key: &'static std::thread::LocalKey<Cell<T>>, default: T) -> T {
@@ -97,10 +104,13 @@ fn tls_set<T: Copy>(key: &'static std::thread::LocalKey<Cell<T>>, value: T) {
 /// panics) aborts the process, as Rust always does.
 fn install_panic_hook() {
     HOOK.call_once(|| {
-        let previous = std::panic::take_hook();
-        std::panic::set_hook(Box::new(move |info| {
+        let _ = PREVIOUS_HOOK.set(std::panic::take_hook());
+        std::panic::set_hook(Box::new(|info| {
             if tls_get(&FMI_DEPTH, 0) == 0 {
-                return previous(info);
+                if let Some(previous) = PREVIOUS_HOOK.get() {
+                    previous(info);
+                }
+                return;
             }
             let location = info
                 .location()
