@@ -75,10 +75,13 @@ type CaughtPanic = (String, String);
 /// The panic hook's installation (once per binary, [`install_panic_hook`]).
 static HOOK: Once = Once::new();
 
-/// The hook that was there before ours, which panics outside FMI calls go to. Kept in a static
-/// rather than captured by our hook, which then captures nothing and takes no heap memory: a
-/// host that unloads the FMU's binary (`dlclose`) would lose that memory (valgrind: 16 bytes
-/// definitely lost per binary; the default hook before ours is a function, no memory either).
+/// The hook that was there before ours, which panics outside FMI calls go to (a hook a Rust
+/// host set before ours stays here for the life of the program). Kept in a static rather than
+/// captured by our hook, [`fmi_panic_hook`], a function that takes no heap memory: a host that
+/// unloads the FMU's binary (`dlclose`, which unmaps it unless a thread-local destructor was
+/// registered, here only after a recorded panic) would lose that memory (valgrind: 16 bytes
+/// definitely lost per binary). The default hook, which std's `take_hook` returns before ours is
+/// set, takes none either (a function in std's current code).
 type PanicHook = Box<dyn Fn(&std::panic::PanicHookInfo<'_>) + Sync + Send + 'static>;
 static PREVIOUS_HOOK: OnceLock<PanicHook> = OnceLock::new();
 
@@ -104,27 +107,31 @@ fn tls_set<T: Copy>(key: &'static std::thread::LocalKey<Cell<T>>, value: T) {
 /// panics) aborts the process, as Rust always does.
 fn install_panic_hook() {
     HOOK.call_once(|| {
-        let _ = PREVIOUS_HOOK.set(std::panic::take_hook());
-        std::panic::set_hook(Box::new(|info| {
-            if tls_get(&FMI_DEPTH, 0) == 0 {
-                if let Some(previous) = PREVIOUS_HOOK.get() {
-                    previous(info);
-                }
-                return;
-            }
-            let location = info
-                .location()
-                .map(|l| format!(" (at {}:{})", l.file(), l.line()))
-                .unwrap_or_default();
-            let caught = (panic_text(info.payload()), location);
-            // Not kept (the message then comes from the payload, without its location) when
-            // the thread's locals with destructors are gone: a call from another
-            // thread-local's destructor.
-            if CAUGHT_PANIC.try_with(|c| c.replace(Some(caught))).is_ok() {
-                tls_set(&PANIC_RECORDED, true);
-            }
-        }));
+        PREVIOUS_HOOK.get_or_init(std::panic::take_hook);
+        std::panic::set_hook(Box::new(fmi_panic_hook));
     });
+}
+
+/// The panic hook of [`install_panic_hook`]: a panic inside an FMI call of this thread is
+/// recorded for [`catch_panic`], any other goes to the hook that was there before.
+fn fmi_panic_hook(info: &std::panic::PanicHookInfo<'_>) {
+    if tls_get(&FMI_DEPTH, 0) == 0 {
+        // Always set: `install_panic_hook` sets it before this hook.
+        if let Some(previous) = PREVIOUS_HOOK.get() {
+            previous(info);
+        }
+        return;
+    }
+    let location = info
+        .location()
+        .map(|l| format!(" (at {}:{})", l.file(), l.line()))
+        .unwrap_or_default();
+    let caught = (panic_text(info.payload()), location);
+    // Not kept (the message then comes from the payload, without its location) when the
+    // thread's locals with destructors are gone: a call from another thread-local's destructor.
+    if CAUGHT_PANIC.try_with(|c| c.replace(Some(caught))).is_ok() {
+        tls_set(&PANIC_RECORDED, true);
+    }
 }
 
 /// Runs `f`, turning a panic into `Err` with its message and location (logged by the caller,
