@@ -20,9 +20,7 @@ fn dahlquist_decays_to_the_exact_value() {
 fn a_panic_becomes_fmi2_fatal() {
     let f = Fmu::<Fragile>::initialized(true, &[], &[]);
     assert_eq!(f.step(0.0, 0.1), fmi2OK);
-    assert_eq!(f.set("trigger", 20.0), fmi2OK);
-    assert_eq!(f.step(0.1, 0.1), fmi2Fatal);
-    let m = f.last_message();
+    let m = f.step_into_panic("trigger", 20.0, 0.1);
     assert!(
         m.contains("panic") && m.contains("trigger = 20 went above 10"),
         "{m}"
@@ -40,35 +38,25 @@ fn a_panic_becomes_fmi2_fatal() {
 /// neither in a later call nor in the same call.
 #[test]
 fn a_panic_the_model_caught_itself_is_not_reported_as_another() {
-    let f = Fmu::<Fragile>::initialized(true, &[], &[]);
+    let fragile = || Fmu::<Fragile>::initialized(true, &[], &[]);
+    let f = fragile();
     assert_eq!(f.set("trigger", 500.0), fmi2OK);
     assert_eq!(
         f.step(0.0, 0.1),
         fmi2OK,
         "a panic the model caught itself fails nothing"
     );
-    assert_eq!(f.set("trigger", 75.0), fmi2OK);
-    assert_eq!(f.step(0.1, 0.1), fmi2Fatal);
-    let m = f.last_message();
-    assert!(
-        m.contains("internal error (panic): resumed past the hook") && !m.contains("caught by"),
-        "{m}"
-    );
-
-    let f = Fmu::<Fragile>::initialized(true, &[], &[]);
-    assert_eq!(f.set("trigger", 5000.0), fmi2OK);
-    assert_eq!(f.step(0.0, 0.1), fmi2Fatal);
-    let m = f.last_message();
-    assert!(
-        m.contains("internal error (panic): resumed past the hook") && !m.contains("caught by"),
-        "{m}"
-    );
+    let later_call = f.step_into_panic("trigger", 75.0, 0.1);
+    let same_call = fragile().step_into_panic("trigger", 5000.0, 0.0);
+    for m in [later_call, same_call] {
+        assert!(
+            m.contains("internal error (panic): resumed past the hook") && !m.contains("caught by"),
+            "{m}"
+        );
+    }
 
     // A panic through the hook keeps its location.
-    let f = Fmu::<Fragile>::initialized(true, &[], &[]);
-    assert_eq!(f.set("trigger", 20.0), fmi2OK);
-    assert_eq!(f.step(0.0, 0.1), fmi2Fatal);
-    let m = f.last_message();
+    let m = fragile().step_into_panic("trigger", 20.0, 0.0);
     assert!(
         m.contains("trigger = 20 went above 10 (at tests/fmus/fragile/src/lib.rs:"),
         "{m}"

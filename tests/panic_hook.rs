@@ -23,9 +23,7 @@ fn panics_inside_fmi_calls_go_to_the_logger_and_others_to_the_host_hook() {
         eprintln!("the host's hook: {info}");
     }));
     let f = Fmu::<Fragile>::initialized(true, &[], &[]);
-    assert_eq!(f.set("trigger", 20.0), fmi2OK);
-    assert_eq!(f.step(0.0, 0.1), fmi2Fatal);
-    let m = f.last_message();
+    let m = f.step_into_panic("trigger", 20.0, 0.0);
     assert!(
         m.contains("trigger = 20 went above 10 (at tests/fmus/fragile/src/lib.rs:"),
         "{m}"
@@ -51,9 +49,7 @@ fn panics_inside_fmi_calls_go_to_the_logger_and_others_to_the_host_hook() {
         LATE.with(|late| *late.0.borrow_mut() = Some((Fmu::initialized(true, &[], &[]), tx)));
         // A panic inside an FMI call after `LATE` was set up: the adapter's thread-local for
         // the panic's message is first used now, so its destructor runs before `LATE`'s.
-        let f = Fmu::<Fragile>::initialized(true, &[], &[]);
-        assert_eq!(f.set("trigger", 20.0), fmi2OK);
-        assert_eq!(f.step(0.0, 0.1), fmi2Fatal);
+        Fmu::<Fragile>::initialized(true, &[], &[]).step_into_panic("trigger", 20.0, 0.0);
     })
     .join()
     .expect("the thread ran");

@@ -182,6 +182,14 @@ impl<M: Model> Fmu<M> {
             .map(|r| r.message)
             .expect("a logged message")
     }
+
+    /// Sets the input `name` to `value` (`fmi2OK`), steps 0.1 s from `t`, asserts that the step
+    /// ended the instance (`fmi2Fatal`, a panic in the model) and returns the message logged.
+    pub fn step_into_panic(&self, name: &str, value: f64, t: f64) -> String {
+        assert_eq!(self.set(name, value), fmi2Status::fmi2OK);
+        assert_eq!(self.step(t, 0.1), fmi2Status::fmi2Fatal);
+        self.last_message()
+    }
 }
 
 impl<M: Model> Drop for Fmu<M> {
