@@ -1394,3 +1394,38 @@ fn the_spool_leaves_its_stop_promptly_when_the_command_reverses() {
     );
     assert!(dwell <= 0.5e-3, "the spool dwelt {dwell} s at the stop");
 }
+
+/// A parameter field changed after `initialize` without `initialize` again is caught by debug
+/// builds at the next evaluation (the tests' builds), instead of giving the old factors.
+#[cfg(debug_assertions)]
+#[test]
+#[should_panic(expected = "a parameter changed after initialize without initialize again")]
+fn a_parameter_changed_after_initialize_is_caught_in_debug_builds() {
+    let mut m = Cyl::default();
+    m.initialize(0.0).expect("valid parameters");
+    m.d_bore = 0.04;
+    let mut dx = [0.0; 4];
+    m.derivatives(0.0, &mut dx);
+}
+
+/// A bore and rod set through the FMI API reach the force: p_A A_A - p_B A_B with the new areas
+/// (valve closed, rod at rest: no friction, no end stop; 1e-12 relative).
+#[test]
+fn geometry_set_through_the_fmu_reaches_the_force() {
+    let (d, r) = (0.04, 0.018);
+    let f = Fmu::<Cyl>::initialized(
+        true,
+        &[
+            ("D_bore", d),
+            ("d_rod", r),
+            ("p_A_start", 40.0 * BAR),
+            ("p_B_start", 10.0 * BAR),
+            ("x", 0.05),
+            ("v", 0.0),
+        ],
+        &[],
+    );
+    let aa = std::f64::consts::FRAC_PI_4 * d * d;
+    let ab = std::f64::consts::FRAC_PI_4 * (d * d - r * r);
+    rel(f.get("F"), 40.0 * BAR * aa - 10.0 * BAR * ab, 1e-12, "F");
+}

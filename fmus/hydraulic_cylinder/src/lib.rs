@@ -39,7 +39,7 @@ pub fn bulk_modulus(p_abs: f64, beta_l: f64, alpha0: f64, n: f64, p0: f64) -> (f
 
 /// The entrained-air mixture of [`bulk_modulus`] with its parameter-only factors worked out
 /// once, so that repeated evaluations (two chambers, many stages) share them.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub struct AirMixture {
     beta_l: f64,
     inv_beta_l: f64,
@@ -702,6 +702,52 @@ pub struct HydraulicCylinder {
         description = "Spool velocity (second-order valve)"
     )]
     pub v_v: f64,
+    /// What the evaluations derive from the parameters alone, worked out by
+    /// [`Model::initialize`] (until then every evaluation works it out itself). A parameter field
+    /// changed after `initialize` needs `initialize` again, as the start states do; debug builds
+    /// check it at every evaluation.
+    pub derived: Option<Derived>,
+}
+
+/// The parameter-only factors of an evaluation: the piston areas, the valve's gain and
+/// transition pressure (two square roots and two divisions) and the oil's air mixture (three
+/// divisions), worked out once instead of at every evaluation (about 29 in a 1 ms step of the
+/// bench's motion).
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+pub struct Derived {
+    /// Piston area A_A [m^2].
+    area_a: f64,
+    /// Annulus area A_B [m^2].
+    area_b: f64,
+    /// Valve flow gain K [m^3/(s sqrt(Pa))].
+    valve_gain: f64,
+    /// Transition pressure p_cr of the regularised orifice law \[Pa\].
+    p_cr: f64,
+    /// The oil's air mixture.
+    air: AirMixture,
+}
+
+impl Derived {
+    /// Whether `self` and `other` hold the same bits (a NaN from odd parameters equals itself).
+    fn same_as(&self, other: &Derived) -> bool {
+        let bits = |d: &Derived| {
+            let a = &d.air;
+            [
+                d.area_a,
+                d.area_b,
+                d.valve_gain,
+                d.p_cr,
+                a.beta_l,
+                a.inv_beta_l,
+                a.r,
+                a.c,
+                a.inv_n,
+                a.p0,
+            ]
+            .map(f64::to_bits)
+        };
+        bits(self) == bits(other)
+    }
 }
 
 /// Everything one evaluation computes, with the partial derivatives the Jacobian needs.
@@ -803,11 +849,16 @@ impl HydraulicCylinder {
     /// the stop or at rest, zero when pressing further into it).
     #[inline]
     pub fn volumes(&self, x: f64, v: f64) -> (f64, f64, f64, f64) {
+        self.volumes_with(x, v, self.area_a(), self.area_b())
+    }
+
+    /// [`Self::volumes`] with the areas `aa` and `ab` given.
+    #[inline]
+    fn volumes_with(&self, x: f64, v: f64, aa: f64, ab: f64) -> (f64, f64, f64, f64) {
         let inside = (x > 0.0 && x < self.stroke)
             || (x == 0.0 && v >= 0.0)
             || (x == self.stroke && v <= 0.0);
         let xc = x.clamp(0.0, self.stroke);
-        let (aa, ab) = (self.area_a(), self.area_b());
         (
             self.v_a0 + aa * xc,
             if inside { aa } else { 0.0 },
@@ -816,15 +867,46 @@ impl HydraulicCylinder {
         )
     }
 
+    /// The parameter-only factors, worked out afresh.
+    fn derive(&self) -> Derived {
+        let valve_gain = self.valve_gain();
+        Derived {
+            area_a: self.area_a(),
+            area_b: self.area_b(),
+            valve_gain,
+            p_cr: self.p_cr_at_gain(valve_gain),
+            air: self.air(),
+        }
+    }
+
+    /// The parameter-only factors: those [`Model::initialize`] worked out, or afresh before it.
+    #[inline(always)]
+    fn parameter_factors(&self) -> Derived {
+        match self.derived {
+            Some(d) => {
+                debug_assert!(
+                    d.same_as(&self.derive()),
+                    "HydraulicCylinder: a parameter changed after initialize without initialize \
+                     again"
+                );
+                d
+            }
+            None => self.derive(),
+        }
+    }
+
     /// One evaluation at the current states and inputs; with `OUTPUTS = false` the rod force
     /// and k_h are left at 0 (the state derivatives do not need them). Inlined, so that a caller
     /// that reads only some results does not pay for the others.
     #[inline(always)]
     fn eval<const OUTPUTS: bool>(&self) -> Eval {
-        let (aa, ab) = (self.area_a(), self.area_b());
-        let k = self.valve_gain();
-        let p_cr = self.p_cr_at_gain(k);
-        let air = self.air();
+        let Derived {
+            area_a: aa,
+            area_b: ab,
+            valve_gain: k,
+            p_cr,
+            air,
+        } = self.parameter_factors();
         let ps = self.supply();
         let dps = if self.use_supply_input { 1.0 } else { 0.0 };
         // The spool stops at its stroke (|x_v| <= 1); a state beyond it passes the full opening.
@@ -854,7 +936,7 @@ impl HydraulicCylinder {
             d_q_b[PB] = -k * a * dqb;
             d_q_b[PS] = k * a * dqb * dps;
         }
-        let (v_a, dv_a, v_b, dv_b) = self.volumes(self.x, self.v);
+        let (v_a, dv_a, v_b, dv_b) = self.volumes_with(self.x, self.v, aa, ab);
         let (beta_a, dbeta_a) = self.beta_of(&air, p_a);
         let (beta_b, dbeta_b) = self.beta_of(&air, p_b);
         let q_li = self.c_li * (p_a - p_b);
@@ -1019,6 +1101,7 @@ impl Model for HydraulicCylinder {
     }
 
     fn initialize(&mut self, _time: f64) -> Result<(), String> {
+        self.derived = Some(self.derive());
         self.p_a = self.p_a_start;
         self.p_b = self.p_b_start;
         self.x_v = 0.0;
