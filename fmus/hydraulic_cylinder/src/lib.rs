@@ -710,7 +710,7 @@ pub struct HydraulicCylinder {
 }
 
 /// The parameter-only factors of an evaluation: the piston areas, the valve's gain and
-/// transition pressure (two square roots and two divisions) and the oil's air mixture (three
+/// transition pressure (two square roots and two divisions) and the oil's air mixture (four
 /// divisions), worked out once instead of at every evaluation (about 29 in a 1 ms step of the
 /// bench's motion).
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
