@@ -1420,7 +1420,7 @@ fn geometry_set_through_the_fmu_reaches_the_force() {
             ("d_rod", r),
             ("p_A_start", 40.0 * BAR),
             ("p_B_start", 10.0 * BAR),
-            ("x", 0.05),
+            ("x", 0.025),
             ("v", 0.0),
         ],
         &[],
@@ -1428,4 +1428,70 @@ fn geometry_set_through_the_fmu_reaches_the_force() {
     let aa = std::f64::consts::FRAC_PI_4 * d * d;
     let ab = std::f64::consts::FRAC_PI_4 * (d * d - r * r);
     rel(f.get("F"), 40.0 * BAR * aa - 10.0 * BAR * ab, 1e-12, "F");
+}
+
+/// The valve's parameters set through the FMI API reach its flow: after the spool has opened
+/// (u = 0.7, 50 ms of 1 ms steps), Q_A read from the FMU is K x_v q(p_S - p_A) with
+/// K = Q_N / sqrt(dp_N) and p_cr from Re_cr, nu and rho at the FMU's own states (1e-12
+/// relative), with every one of those parameters away from its default.
+#[test]
+fn valve_parameters_set_through_the_fmu_reach_the_flow() {
+    let (q_n, dp_n, re_cr, nu, rho, p_s) =
+        (25e-3 / 60.0, 50.0 * BAR, 60.0, 30e-6, 850.0, 120.0 * BAR);
+    let f = Fmu::<Cyl>::initialized(
+        true,
+        &[
+            ("Q_N", q_n),
+            ("dp_N", dp_n),
+            ("Re_cr", re_cr),
+            ("nu", nu),
+            ("rho", rho),
+            ("p_supply", p_s),
+            ("u", 0.7),
+            ("x", 0.025),
+            ("v", 0.01),
+        ],
+        &[],
+    );
+    let mut t = 0.0;
+    for _ in 0..50 {
+        assert_eq!(f.step(t, 1e-3), fmi2OK, "{:?}", f.messages());
+        t += 1e-3;
+    }
+    let (x_v, p_a) = (f.get("x_v"), f.get("p_A"));
+    assert!(x_v > 0.5, "the spool did not open: x_v = {x_v}");
+    let model = Cyl {
+        q_n,
+        dp_n,
+        re_cr,
+        nu,
+        rho,
+        ..Cyl::default()
+    };
+    let k = q_n / dp_n.sqrt();
+    rel(model.valve_gain(), k, 1e-15, "K");
+    let expected = k * x_v * regularized_root(p_s - p_a, model.p_cr()).0;
+    rel(f.get("Q_A"), expected, 1e-12, "Q_A");
+}
+
+/// A parameter set through the model's setter after `initialize`, with the `on_set` the FMI
+/// API calls after every set (the path of a tunable parameter between steps), refreshes the
+/// stored factors: the derivatives are those of a model initialized with the new value.
+#[test]
+fn a_parameter_set_after_initialize_with_on_set_refreshes_the_factors() {
+    let mut m = Cyl::default();
+    m.initialize(0.0).expect("valid parameters");
+    assert!(m.set_real(Cyl::VR_D_BORE, 0.04));
+    m.on_set(Cyl::VR_D_BORE);
+    let mut fresh = Cyl::default();
+    assert!(fresh.set_real(Cyl::VR_D_BORE, 0.04));
+    fresh.initialize(0.0).expect("valid parameters");
+    for c in [&mut m, &mut fresh] {
+        [c.u, c.x, c.v] = [0.5, 0.03, 0.05];
+        c.set_states(&[40.0 * BAR, 20.0 * BAR, 0.5, 0.0]);
+    }
+    let (mut a, mut b) = ([0.0; 4], [0.0; 4]);
+    m.derivatives(0.0, &mut a);
+    fresh.derivatives(0.0, &mut b);
+    assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "{a:?} vs {b:?}");
 }

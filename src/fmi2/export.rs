@@ -32,8 +32,9 @@ pub const SERIALIZED_MAGIC: &[u8; 8] = b"exosimSS";
 /// Version of the serialized-state format: the header is [`SERIALIZED_MAGIC`], this version
 /// (u16, little endian) and the FMU's 16-byte interface hash (little endian, the GUID's
 /// number); the body is the saved data in the `postcard` encoding (every `f64` as its 8 bytes,
-/// so every value, NaN and infinities included, round-trips bit for bit).
-pub const SERIALIZED_VERSION: u16 = 2;
+/// so every value, NaN and infinities included, round-trips bit for bit). Version 1 lacked the
+/// input derivatives, version 2 the HydraulicCylinder's stored parameter factors.
+pub const SERIALIZED_VERSION: u16 = 3;
 const HEADER_LEN: usize = 8 + 2 + 16;
 
 /// The tag of model `M`'s instances or states.

@@ -702,11 +702,13 @@ pub struct HydraulicCylinder {
         description = "Spool velocity (second-order valve)"
     )]
     pub v_v: f64,
-    /// What the evaluations derive from the parameters alone, worked out by
-    /// [`Model::initialize`] (until then every evaluation works it out itself). A parameter field
-    /// changed after `initialize` needs `initialize` again, as the start states do; debug builds
-    /// check it at every evaluation.
-    pub derived: Option<Derived>,
+    /// What the evaluations take from the parameters alone, worked out by
+    /// [`Model::initialize`] (until then every evaluation works it out itself) and again when a
+    /// parameter is set through the FMI API afterwards. A parameter field changed directly after
+    /// `initialize` needs `initialize` again, as the start states do; so does a struct literal
+    /// `..initialized.clone()` that changes a parameter (it copies the factors along). Debug
+    /// builds check at every evaluation that the factors are current.
+    pub parameter_factors: Option<ParameterFactors>,
 }
 
 /// The parameter-only factors of an evaluation: the piston areas, the valve's gain and
@@ -714,7 +716,7 @@ pub struct HydraulicCylinder {
 /// divisions), worked out once instead of at every evaluation (about 29 in a 1 ms step of the
 /// bench's motion).
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
-pub struct Derived {
+pub struct ParameterFactors {
     /// Piston area A_A [m^2].
     area_a: f64,
     /// Annulus area A_B [m^2].
@@ -727,22 +729,28 @@ pub struct Derived {
     air: AirMixture,
 }
 
-impl Derived {
+impl ParameterFactors {
     /// Whether `self` and `other` hold the same bits (a NaN from odd parameters equals itself).
-    fn same_as(&self, other: &Derived) -> bool {
-        let bits = |d: &Derived| {
-            let a = &d.air;
+    fn same_as(&self, other: &ParameterFactors) -> bool {
+        // Destructured in full, so that a field added to either struct must be added here.
+        let bits = |f: &ParameterFactors| {
+            let ParameterFactors {
+                area_a,
+                area_b,
+                valve_gain,
+                p_cr,
+                air:
+                    AirMixture {
+                        beta_l,
+                        inv_beta_l,
+                        r,
+                        c,
+                        inv_n,
+                        p0,
+                    },
+            } = *f;
             [
-                d.area_a,
-                d.area_b,
-                d.valve_gain,
-                d.p_cr,
-                a.beta_l,
-                a.inv_beta_l,
-                a.r,
-                a.c,
-                a.inv_n,
-                a.p0,
+                area_a, area_b, valve_gain, p_cr, beta_l, inv_beta_l, r, c, inv_n, p0,
             ]
             .map(f64::to_bits)
         };
@@ -868,9 +876,9 @@ impl HydraulicCylinder {
     }
 
     /// The parameter-only factors, worked out afresh.
-    fn derive(&self) -> Derived {
+    fn fresh_parameter_factors(&self) -> ParameterFactors {
         let valve_gain = self.valve_gain();
-        Derived {
+        ParameterFactors {
             area_a: self.area_a(),
             area_b: self.area_b(),
             valve_gain,
@@ -881,17 +889,17 @@ impl HydraulicCylinder {
 
     /// The parameter-only factors: those [`Model::initialize`] worked out, or afresh before it.
     #[inline(always)]
-    fn parameter_factors(&self) -> Derived {
-        match self.derived {
-            Some(d) => {
+    fn current_parameter_factors(&self) -> ParameterFactors {
+        match self.parameter_factors {
+            Some(f) => {
                 debug_assert!(
-                    d.same_as(&self.derive()),
+                    f.same_as(&self.fresh_parameter_factors()),
                     "HydraulicCylinder: a parameter changed after initialize without initialize \
                      again"
                 );
-                d
+                f
             }
-            None => self.derive(),
+            None => self.fresh_parameter_factors(),
         }
     }
 
@@ -900,13 +908,13 @@ impl HydraulicCylinder {
     /// that reads only some results does not pay for the others.
     #[inline(always)]
     fn eval<const OUTPUTS: bool>(&self) -> Eval {
-        let Derived {
+        let ParameterFactors {
             area_a: aa,
             area_b: ab,
             valve_gain: k,
             p_cr,
             air,
-        } = self.parameter_factors();
+        } = self.current_parameter_factors();
         let ps = self.supply();
         let dps = if self.use_supply_input { 1.0 } else { 0.0 };
         // The spool stops at its stroke (|x_v| <= 1); a state beyond it passes the full opening.
@@ -1101,12 +1109,22 @@ impl Model for HydraulicCylinder {
     }
 
     fn initialize(&mut self, _time: f64) -> Result<(), String> {
-        self.derived = Some(self.derive());
+        self.parameter_factors = Some(self.fresh_parameter_factors());
         self.p_a = self.p_a_start;
         self.p_b = self.p_b_start;
         self.x_v = 0.0;
         self.v_v = 0.0;
         Ok(())
+    }
+
+    fn on_set(&mut self, vr: u32) {
+        // A parameter set after `initialize` (none is tunable today, but `fmi2SetReal` allows
+        // tunable ones between steps) must not leave the stored factors behind.
+        if self.parameter_factors.is_some()
+            && Self::VARIABLES[vr as usize].causality == Causality::Parameter
+        {
+            self.parameter_factors = Some(self.fresh_parameter_factors());
+        }
     }
 
     fn derivatives(&self, _time: f64, dx: &mut [f64]) {
