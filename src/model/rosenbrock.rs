@@ -47,6 +47,9 @@
 //! time: the stages see the inputs at their own times, and `df/dt = df/du du/dt` comes from the
 //! model's input columns of the Jacobian (zero where an input is clamped to its range).
 //!
+//! The stages' linear systems are solved through the LU factors of the iteration matrix, for 3 and
+//! 4 states through its explicit inverse (`INVERSE_STATES`).
+//!
 //! The model is evaluated in place (no copy, nothing on the heap); on failure its states and
 //! inputs are put back. Models whose derivatives depend on time explicitly (not through inputs)
 //! have no exact `df/dt` here and use the diffsol path (see [`super::Model::jacobian`]).
@@ -523,8 +526,8 @@ fn attempt<M: Model, const N: usize>(
     rtol: f64,
     atol: &Vector<N>,
 ) -> Option<(Vector<N>, f64)> {
-    let lu = iteration_matrix_lu(jac, h, GAMMA)?;
-    let solve = |b: Vector<N>| lu.solve(b);
+    let w = StageSolver::new(iteration_matrix_lu(jac, h, GAMMA)?);
+    let solve = |b: Vector<N>| w.solve(b);
     let inv_h = 1.0 / h;
     let k1 = solve(f0 + dfdt * (h * D1));
     let f = sys.derivatives(t + C2 * h, &(x + k1 * A21));
@@ -557,8 +560,8 @@ fn attempt_ros4<M: Model, const N: usize>(
     rtol: f64,
     atol: &Vector<N>,
 ) -> Option<(Vector<N>, f64)> {
-    let lu = iteration_matrix_lu(jac, h, R_GAMMA)?;
-    let solve = |b: Vector<N>| lu.solve(b);
+    let w = StageSolver::new(iteration_matrix_lu(jac, h, R_GAMMA)?);
+    let solve = |b: Vector<N>| w.solve(b);
     let inv_h = 1.0 / h;
     let k1 = solve(f0 + dfdt * (h * R_D1));
     let f = sys.derivatives(t + R_C2 * h, &(x + k1 * R_A21));
@@ -603,6 +606,43 @@ fn outcome<const N: usize>(
     }
     let err = (sum / N as f64).sqrt();
     (err.is_finite() && x_new.iter().all(|v| v.is_finite())).then_some((*x_new, err))
+}
+
+/// State counts for which the stages are solved with the explicit inverse of the iteration
+/// matrix (a matrix-vector product per stage) rather than by substitution through its LU factors:
+/// substitution is a chain of about `2 N` dependent multiply-subtracts per stage, the product `N`
+/// independent dot products, and the inverse costs `N` substitutions once per LU. Measured
+/// (`step_probe`, alternating rounds, docs/benchmark-history.md): 4 states (HydraulicCylinder)
+/// 13 % faster held, 10 % with input slopes, for 4 % and 3 % more instructions; 2 states
+/// (PidController) 2 % slower for 3.5 % fewer instructions; 10 states (PneumaticMotor) 18 %
+/// slower. 3 states, untried, go with 4.
+const INVERSE_STATES: std::ops::RangeInclusive<usize> = 3..=4;
+
+/// Solves the stages of a step: by the explicit inverse of the iteration matrix for the state
+/// counts of [`INVERSE_STATES`], by substitution through its LU factors for the others.
+enum StageSolver<const N: usize> {
+    Inverse(SMatrix<f64, N, N>),
+    Lu(SmallLu<N>),
+}
+
+impl<const N: usize> StageSolver<N> {
+    #[inline(always)]
+    fn new(lu: SmallLu<N>) -> Self {
+        if INVERSE_STATES.contains(&N) {
+            Self::Inverse(lu.inverse())
+        } else {
+            Self::Lu(lu)
+        }
+    }
+
+    /// The solution `x` of `w x = b`.
+    #[inline(always)]
+    fn solve(&self, b: Vector<N>) -> Vector<N> {
+        match self {
+            Self::Inverse(inverse) => inverse * b,
+            Self::Lu(lu) => lu.solve(b),
+        }
+    }
 }
 
 /// LU factors (partial pivoting) of a small matrix, with the pivots' reciprocals kept so that
@@ -658,6 +698,18 @@ impl<const N: usize> SmallLu<N> {
         })
     }
 
+    /// The inverse of the matrix, column by column from the solves of the unit vectors.
+    #[inline(always)]
+    fn inverse(&self) -> SMatrix<f64, N, N> {
+        let mut inverse = SMatrix::<f64, N, N>::zeros();
+        for j in 0..N {
+            let mut unit = Vector::<N>::zeros();
+            unit[j] = 1.0;
+            inverse.set_column(j, &self.solve(unit));
+        }
+        inverse
+    }
+
     /// The solution `x` of `a x = b`.
     #[inline]
     fn solve(&self, b: Vector<N>) -> Vector<N> {
@@ -697,6 +749,23 @@ mod tests {
             let ours = SmallLu::new(&a).expect("regular").solve(b);
             let theirs = a.lu().solve(&b).expect("regular");
             // Backward error (the scale-fair residual of a solve).
+            let residual = (a * ours - b).norm() / (a.norm() * ours.norm() + b.norm());
+            assert!(residual < 1e-15, "{a}: residual {residual:e}");
+            for i in 0..3 {
+                let scale = theirs[i].abs().max(1e-300);
+                assert!(
+                    (ours[i] - theirs[i]).abs() <= 1e-10 * scale,
+                    "{a}: {ours} vs {theirs}"
+                );
+            }
+        }
+        // The explicit inverse the 3- and 4-state models' stages use: the same solutions on
+        // the same matrices, to a backward error of a few rounding errors.
+        for a in cases {
+            let inverse = StageSolver::new(SmallLu::new(&a).expect("regular"));
+            assert!(matches!(inverse, StageSolver::Inverse(_)));
+            let ours = inverse.solve(b);
+            let theirs = a.lu().solve(&b).expect("regular");
             let residual = (a * ours - b).norm() / (a.norm() * ours.norm() + b.norm());
             assert!(residual < 1e-15, "{a}: residual {residual:e}");
             for i in 0..3 {
