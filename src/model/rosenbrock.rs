@@ -47,8 +47,9 @@
 //! time: the stages see the inputs at their own times, and `df/dt = df/du du/dt` comes from the
 //! model's input columns of the Jacobian (zero where an input is clamped to its range).
 //!
-//! The stages' linear systems are solved through the LU factors of the iteration matrix, for 3 and
-//! 4 states through its explicit inverse (`INVERSE_STATES`).
+//! The stages' linear systems are solved by substitution through the LU factors of the iteration
+//! matrix; for 3 and 4 states by the explicit inverse computed from those factors
+//! (`INVERSE_STATES`).
 //!
 //! The model is evaluated in place (no copy, nothing on the heap); on failure its states and
 //! inputs are put back. Models whose derivatives depend on time explicitly (not through inputs)
@@ -610,12 +611,13 @@ fn outcome<const N: usize>(
 
 /// State counts for which the stages are solved with the explicit inverse of the iteration
 /// matrix (a matrix-vector product per stage) rather than by substitution through its LU factors:
-/// substitution is a chain of about `2 N` dependent multiply-subtracts per stage, the product `N`
-/// independent dot products, and the inverse costs `N` substitutions once per LU. Measured
+/// substitution is a chain of about `2 N` dependent multiply-subtracts per stage, the product is
+/// `N` independent dot products, and the inverse costs `N` substitutions once per LU. Measured
 /// (`step_probe`, alternating rounds, docs/benchmark-history.md): 4 states (HydraulicCylinder)
 /// 13 % faster held, 10 % with input slopes, for 4 % and 3 % more instructions; 2 states
-/// (PidController) 2 % slower for 3.5 % fewer instructions; 10 states (PneumaticMotor) 18 %
-/// slower. 3 states, untried, go with 4.
+/// (PidController) 2 % slower for 3.6 % fewer instructions; 10 states (PneumaticMotor) 18 %
+/// slower (measured with the same inverse written into the steps, before this solver). 3 states,
+/// untried, go with 4.
 const INVERSE_STATES: std::ops::RangeInclusive<usize> = 3..=4;
 
 /// Solves the stages of a step: by the explicit inverse of the iteration matrix for the state
@@ -626,6 +628,7 @@ enum StageSolver<const N: usize> {
 }
 
 impl<const N: usize> StageSolver<N> {
+    /// Inverts the factors for the state counts of [`INVERSE_STATES`], keeps them otherwise.
     #[inline(always)]
     fn new(lu: SmallLu<N>) -> Self {
         if INVERSE_STATES.contains(&N) {
@@ -699,6 +702,8 @@ impl<const N: usize> SmallLu<N> {
     }
 
     /// The inverse of the matrix, column by column from the solves of the unit vectors.
+    // Inlined so that the solves see their unit vectors' zeros: 6 % fewer instructions per
+    // cylinder step than without (docs/benchmark-history.md).
     #[inline(always)]
     fn inverse(&self) -> SMatrix<f64, N, N> {
         let mut inverse = SMatrix::<f64, N, N>::zeros();
@@ -736,7 +741,7 @@ mod tests {
 
     /// A solve against nalgebra's LU on matrices that need pivoting, and singular ones refused.
     #[test]
-    fn small_lu_solves_as_nalgebra_does() {
+    fn small_lu_and_its_inverse_solve_as_nalgebra_does() {
         // A zero leading entry (pivoting needed), rows of very different scale (the cylinder's
         // pressures against its spool), and a well-conditioned random-looking matrix.
         let cases = [
@@ -759,8 +764,9 @@ mod tests {
                 );
             }
         }
-        // The explicit inverse the 3- and 4-state models' stages use: the same solutions on
-        // the same matrices, to a backward error of a few rounding errors.
+        // The explicit inverse the 3- and 4-state models' stages use: the same solutions on the
+        // same matrices (forward errors as the LU's; the residuals are small here because these
+        // matrices are well conditioned, which an explicit inverse does not guarantee in general).
         for a in cases {
             let inverse = StageSolver::new(SmallLu::new(&a).expect("regular"));
             assert!(matches!(inverse, StageSolver::Inverse(_)));
@@ -780,5 +786,62 @@ mod tests {
         assert!(SmallLu::new(&singular).is_none());
         let not_finite = SMatrix::<f64, 2, 2>::new(f64::NAN, 0.0, 0.0, 1.0);
         assert!(SmallLu::new(&not_finite).is_none());
+    }
+
+    /// The stage solver on an iteration matrix shaped like the cylinder's (states p_A, p_B, x_v,
+    /// v_v: pressure rows of 1e10 Pa/s per unit of spool, the spool a second-order lag of 10 Hz,
+    /// h = 0.2 ms): the inverse keeps the matrix's block structure exactly (the spool does not
+    /// depend on the pressures), each solution's residual is within a few rounding errors of its
+    /// row's terms (componentwise, so the small rows count as much as the large), and it agrees
+    /// with substitution through the LU, also for a right-hand side whose pressure rows nearly
+    /// cancel. Only 3 and 4 states take the inverse.
+    #[test]
+    fn stage_solver_on_a_cylinder_like_iteration_matrix() {
+        let jac = SMatrix::<f64, 4, 4>::new(
+            -3e2, 1.0, 2e10, 0.0, //
+            1.0, -4e2, -3e10, 0.0, //
+            0.0, 0.0, 0.0, 1.0, //
+            0.0, 0.0, -3948.0, -125.7,
+        );
+        let h = 2e-4;
+        let mut w = -jac;
+        for i in 0..4 {
+            w[(i, i)] += 1.0 / (h * GAMMA);
+        }
+        let solver = StageSolver::new(iteration_matrix_lu(&jac, h, GAMMA).expect("regular"));
+        let StageSolver::Inverse(inverse) = &solver else {
+            panic!("4 states take the inverse");
+        };
+        for (r, c) in [(2, 0), (2, 1), (3, 0), (3, 1)] {
+            assert_eq!(inverse[(r, c)], 0.0, "entry ({r}, {c}) of the inverse");
+        }
+        let lu = iteration_matrix_lu(&jac, h, GAMMA).expect("regular");
+        for b in [
+            Vector::<4>::new(3e9, -2e9, 1e3, -5e2),
+            Vector::<4>::new(-2e10 * 0.05, 3e10 * 0.05, 1e3, 0.0),
+        ] {
+            let (ours, substituted) = (solver.solve(b), lu.solve(b));
+            let residual = w * ours - b;
+            for i in 0..4 {
+                let terms: f64 =
+                    (0..4).map(|j| (w[(i, j)] * ours[j]).abs()).sum::<f64>() + b[i].abs();
+                assert!(
+                    residual[i].abs() <= 8.0 * f64::EPSILON * terms,
+                    "row {i}: residual {:e} of terms {terms:e}",
+                    residual[i]
+                );
+                let scale: f64 = (0..4).map(|j| (inverse[(i, j)] * b[j]).abs()).sum();
+                assert!(
+                    (ours[i] - substituted[i]).abs() <= 16.0 * f64::EPSILON * scale,
+                    "component {i}: {} by the inverse, {} by substitution",
+                    ours[i],
+                    substituted[i]
+                );
+            }
+        }
+        let identity_2 = SmallLu::new(&SMatrix::<f64, 2, 2>::identity()).expect("regular");
+        assert!(matches!(StageSolver::new(identity_2), StageSolver::Lu(_)));
+        let identity_10 = SmallLu::new(&SMatrix::<f64, 10, 10>::identity()).expect("regular");
+        assert!(matches!(StageSolver::new(identity_10), StageSolver::Lu(_)));
     }
 }
