@@ -739,7 +739,8 @@ impl<const N: usize> SmallLu<N> {
 mod tests {
     use super::*;
 
-    /// A solve against nalgebra's LU on matrices that need pivoting, and singular ones refused.
+    /// A solve by substitution and by the inverse against nalgebra's LU on matrices that need
+    /// pivoting, and singular ones refused.
     #[test]
     fn small_lu_and_its_inverse_solve_as_nalgebra_does() {
         // A zero leading entry (pivoting needed), rows of very different scale (the cylinder's
@@ -751,35 +752,25 @@ mod tests {
         ];
         let b = Vector::<3>::new(1.0, -2.0, 0.5);
         for a in cases {
-            let ours = SmallLu::new(&a).expect("regular").solve(b);
-            let theirs = a.lu().solve(&b).expect("regular");
-            // Backward error (the scale-fair residual of a solve).
-            let residual = (a * ours - b).norm() / (a.norm() * ours.norm() + b.norm());
-            assert!(residual < 1e-15, "{a}: residual {residual:e}");
-            for i in 0..3 {
-                let scale = theirs[i].abs().max(1e-300);
-                assert!(
-                    (ours[i] - theirs[i]).abs() <= 1e-10 * scale,
-                    "{a}: {ours} vs {theirs}"
-                );
-            }
-        }
-        // The explicit inverse the 3- and 4-state models' stages use: the same solutions on the
-        // same matrices (forward errors as the LU's; the residuals are small here because these
-        // matrices are well conditioned, which an explicit inverse does not guarantee in general).
-        for a in cases {
-            let inverse = StageSolver::new(SmallLu::new(&a).expect("regular"));
+            let lu = SmallLu::new(&a).expect("regular");
+            let by_substitution = lu.solve(b);
+            // The explicit inverse the 3- and 4-state models' stages use: the same solutions
+            // (forward errors as the LU's; the residuals are small here because these matrices
+            // are well conditioned, which an explicit inverse does not guarantee in general).
+            let inverse = StageSolver::new(lu);
             assert!(matches!(inverse, StageSolver::Inverse(_)));
-            let ours = inverse.solve(b);
             let theirs = a.lu().solve(&b).expect("regular");
-            let residual = (a * ours - b).norm() / (a.norm() * ours.norm() + b.norm());
-            assert!(residual < 1e-15, "{a}: residual {residual:e}");
-            for i in 0..3 {
-                let scale = theirs[i].abs().max(1e-300);
-                assert!(
-                    (ours[i] - theirs[i]).abs() <= 1e-10 * scale,
-                    "{a}: {ours} vs {theirs}"
-                );
+            for ours in [by_substitution, inverse.solve(b)] {
+                // Backward error (the scale-fair residual of a solve).
+                let residual = (a * ours - b).norm() / (a.norm() * ours.norm() + b.norm());
+                assert!(residual < 1e-15, "{a}: residual {residual:e}");
+                for i in 0..3 {
+                    let scale = theirs[i].abs().max(1e-300);
+                    assert!(
+                        (ours[i] - theirs[i]).abs() <= 1e-10 * scale,
+                        "{a}: {ours} vs {theirs}"
+                    );
+                }
             }
         }
         let singular = SMatrix::<f64, 2, 2>::new(1.0, 2.0, 2.0, 4.0);
