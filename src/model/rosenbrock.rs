@@ -527,8 +527,8 @@ fn attempt<M: Model, const N: usize>(
     rtol: f64,
     atol: &Vector<N>,
 ) -> Option<(Vector<N>, f64)> {
-    let w = StageSolver::new(iteration_matrix_lu(jac, h, GAMMA)?);
-    let solve = |b: Vector<N>| w.solve(b);
+    let stages = StageSolver::new(iteration_matrix_lu(jac, h, GAMMA)?);
+    let solve = |b: Vector<N>| stages.solve(b);
     let inv_h = 1.0 / h;
     let k1 = solve(f0 + dfdt * (h * D1));
     let f = sys.derivatives(t + C2 * h, &(x + k1 * A21));
@@ -561,8 +561,8 @@ fn attempt_ros4<M: Model, const N: usize>(
     rtol: f64,
     atol: &Vector<N>,
 ) -> Option<(Vector<N>, f64)> {
-    let w = StageSolver::new(iteration_matrix_lu(jac, h, R_GAMMA)?);
-    let solve = |b: Vector<N>| w.solve(b);
+    let stages = StageSolver::new(iteration_matrix_lu(jac, h, R_GAMMA)?);
+    let solve = |b: Vector<N>| stages.solve(b);
     let inv_h = 1.0 / h;
     let k1 = solve(f0 + dfdt * (h * R_D1));
     let f = sys.derivatives(t + R_C2 * h, &(x + k1 * R_A21));
@@ -702,8 +702,8 @@ impl<const N: usize> SmallLu<N> {
     }
 
     /// The inverse of the matrix, column by column from the solves of the unit vectors.
-    // Inlined so that the solves see their unit vectors' zeros: 6 % fewer instructions per
-    // cylinder step than without (docs/benchmark-history.md).
+    // Inlined so that the solves see their unit vectors' zeros: 5 % fewer instructions per
+    // cylinder step than without (391.2 M -> 372.3 M over the probe's 20 000 steps).
     #[inline(always)]
     fn inverse(&self) -> SMatrix<f64, N, N> {
         let mut inverse = SMatrix::<f64, N, N>::zeros();
