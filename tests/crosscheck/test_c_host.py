@@ -1,13 +1,16 @@
 """A bare C host built with gcc against the official FMI 2.0 headers in the fmpy wheel: two
 interleaved instances and every exported function; the abuse list; 1000 instantiate/run/free
-cycles of every FMU under valgrind with no leak and no error."""
+cycles of every FMU under valgrind with no leak and no error; and the benchmark's step host
+(tests/fmus/bench/cs_step_host.c) against fmpy."""
 import os
 import subprocess
 import zipfile
 from pathlib import Path
 
 import fmpy
+import numpy as np
 import pytest
+from fmpy import simulate_fmu
 
 from conftest import require_tool, value_references
 
@@ -124,3 +127,43 @@ def test_valgrind_finds_no_leak_or_error_over_1000_cycles(host, packed, tmp_path
     assert "ERROR SUMMARY: 0 errors" in p.stderr, p.stderr[-2000:]
     assert "0 failures" in p.stdout, p.stdout[-2000:]
     assert p.stdout.count("refused as expected") == 6, p.stdout[-2000:]
+
+
+@pytest.mark.parametrize("model,tag,inputs,output,params", [
+    ("PidController", "pid", ["u_s", "u_m"], "y", {"yMax": 1e6, "k": 2.0}),
+    ("HydraulicCylinder", "cylinder", ["u", "x", "v"], "F", {}),
+])
+def test_the_step_host_of_the_benchmark_computes_what_fmpy_does(packed, tmp_path, model, tag, inputs, output,
+                                                                 params):
+    """tests/fmus/bench/cs_step_host.c (ci/bench_cdylib.sh: the step of the shipped binaries
+    timed beside the bench) does the bench's work: 2000 steps of 1 ms of its motion give the
+    output fmpy's co-simulation gives for the same FMU, inputs and parameters, to 1e-12 of it
+    (the same binary and calls; only the printed digits round)."""
+    gcc = require_tool("gcc")
+    headers = Path(fmpy.__file__).parent / "c-code"
+    exe = tmp_path / "cs_step_host"
+    subprocess.run([gcc, "-std=c99", "-D_POSIX_C_SOURCE=200809L", "-O2", "-Wall", "-Wextra", "-Werror",
+                    f"-I{headers}", str(HERE.parent / "fmus" / "bench" / "cs_step_host.c"), "-o", str(exe),
+                    "-ldl", "-lm"], check=True)
+    fmu = packed / f"{model}.fmu"
+    with zipfile.ZipFile(fmu) as z:
+        z.extract(f"binaries/linux64/{model}.so", tmp_path)
+    vrs, guid = value_references(fmu)
+    steps = 2000
+    p = run([str(exe), str(tmp_path / "binaries" / "linux64" / f"{model}.so"), tag, guid,
+             ",".join(str(vrs[n]) for n in inputs), str(vrs[output]),
+             ",".join(f"{vrs[n]}={v!r}" for n, v in params.items()) or "-", str(steps), "1"], os.environ)
+    assert p.returncode == 0, p.stdout + p.stderr
+    host_y = float(p.stdout.rsplit("last output ", 1)[1])
+
+    # The host's motions (tests/common/motions.rs), one row per communication point.
+    t = np.arange(steps + 1) * 1e-3
+    w = 2 * np.pi
+    columns = {"pid": [np.sin(w * t), np.full_like(t, 0.1)],
+               "cylinder": [0.5 * np.sin(2 * w * t), 0.025 + 0.01 * np.sin(w * t), 0.01 * w * np.cos(w * t)]}[tag]
+    signal = np.array(list(zip(t, *columns)), dtype=[("time", np.float64)] + [(n, np.float64) for n in inputs])
+    r = simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=steps * 1e-3, step_size=1e-3,
+                     output_interval=1e-3, start_values=params, input=signal, output=[output])
+    fmpy_y = r[output][-1]
+    assert np.isfinite(fmpy_y)
+    assert abs(host_y - fmpy_y) <= 1e-12 * max(abs(fmpy_y), 1.0), (host_y, fmpy_y)

@@ -1,0 +1,154 @@
+/* The co-simulation step of the `cs_step` bench's C ABI rows, run on a shipped FMU binary (the
+ * cdylib a user's tool loads) by a bare C host: set the inputs, fmi2DoStep (H = 1 ms), read one
+ * output, `steps` times; best of `reps` repetitions, each on a fresh instance. The inputs are the
+ * bench's motions (tests/common/motions.rs), read from a table of one 2 s period as the bench does.
+ * Usage: cs_step_host <lib.so> <pid|cylinder> <guid> <vr_in1,vr_in2[,vr_in3]> <vr_out>
+ *                     [param_vr=value,...] [steps = 100000] [reps = 5]
+ * Prints: cdylib <model>: <us> us per step (best of <reps> x <steps>), last output <y>
+ * Build and run: bash ci/bench_cdylib.sh (which also builds the FMU binaries and passes the GUIDs
+ * and value references from modelDescription/). */
+#include <dlfcn.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "fmi2Functions.h"
+
+#define H 1e-3
+#define ROWS 2000
+#define TWO_PI 6.283185307179586
+
+static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status, fmi2String category,
+                   fmi2String message, ...) {
+    va_list args;
+    (void)env;
+    (void)category;
+    va_start(args, message);
+    fprintf(stderr, "[%s %d] ", name, (int)status);
+    vfprintf(stderr, message, args);
+    fputc('\n', stderr);
+    va_end(args);
+}
+
+static void *lib;
+static void *sym(const char *name) {
+    void *p = dlsym(lib, name);
+    if (!p) {
+        fprintf(stderr, "missing symbol %s\n", name);
+        exit(2);
+    }
+    return p;
+}
+
+static double now(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* The bench's inputs at time t: PID setpoint sin(2 pi t) and measurement 0.1; cylinder valve
+ * command 0.5 sin(4 pi t), rod position 25 mm + 10 mm sin(2 pi t) and its velocity. */
+static int motion(const char *model, double t, double *u) {
+    if (strcmp(model, "pid") == 0) {
+        u[0] = sin(TWO_PI * t);
+        u[1] = 0.1;
+        return 2;
+    }
+    if (strcmp(model, "cylinder") == 0) {
+        u[0] = 0.5 * sin(2 * TWO_PI * t);
+        u[1] = 0.025 + 0.01 * sin(TWO_PI * t);
+        u[2] = 0.01 * TWO_PI * cos(TWO_PI * t);
+        return 3;
+    }
+    return 0;
+}
+
+int main(int argc, char **argv) {
+    const fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
+    static double table[ROWS][3];
+    fmi2ValueReference inputs[3], output, param_vrs[16];
+    double param_values[16], best = 1e300, y = 0;
+    int n_inputs = 0, n_params = 0, steps, reps, k, r, s;
+    char *list, *item;
+    fmi2InstantiateTYPE *instantiate;
+    fmi2SetupExperimentTYPE *setup;
+    fmi2EnterInitializationModeTYPE *enter;
+    fmi2ExitInitializationModeTYPE *exit_init;
+    fmi2SetRealTYPE *setReal;
+    fmi2DoStepTYPE *doStep;
+    fmi2GetRealTYPE *getReal;
+    fmi2FreeInstanceTYPE *freeInstance;
+
+    if (argc < 6) {
+        fprintf(stderr, "usage: %s <lib.so> <pid|cylinder> <guid> <vr_in,...> <vr_out> [vr=value,...] [steps] [reps]\n",
+                argv[0]);
+        return 2;
+    }
+    for (list = argv[4], item = strtok(list, ","); item && n_inputs < 3; item = strtok(NULL, ","))
+        inputs[n_inputs++] = (fmi2ValueReference)atoi(item);
+    output = (fmi2ValueReference)atoi(argv[5]);
+    if (argc > 6 && strcmp(argv[6], "-") != 0)
+        for (item = strtok(argv[6], ","); item && n_params < 16; item = strtok(NULL, ",")) {
+            char *eq = strchr(item, '=');
+            if (!eq) {
+                fprintf(stderr, "parameter %s is not vr=value\n", item);
+                return 2;
+            }
+            param_vrs[n_params] = (fmi2ValueReference)atoi(item);
+            param_values[n_params++] = atof(eq + 1);
+        }
+    steps = argc > 7 ? atoi(argv[7]) : 100000;
+    reps = argc > 8 ? atoi(argv[8]) : 5;
+    for (k = 0; k < ROWS; k++)
+        if (motion(argv[2], k * H, table[k]) != n_inputs) {
+            fprintf(stderr, "model %s does not take %d inputs\n", argv[2], n_inputs);
+            return 2;
+        }
+    if (steps < 1 || reps < 1) {
+        fprintf(stderr, "steps and reps must be >= 1\n");
+        return 2;
+    }
+    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+    if (!lib) {
+        fprintf(stderr, "%s\n", dlerror());
+        return 2;
+    }
+    instantiate = (fmi2InstantiateTYPE *)sym("fmi2Instantiate");
+    setup = (fmi2SetupExperimentTYPE *)sym("fmi2SetupExperiment");
+    enter = (fmi2EnterInitializationModeTYPE *)sym("fmi2EnterInitializationMode");
+    exit_init = (fmi2ExitInitializationModeTYPE *)sym("fmi2ExitInitializationMode");
+    setReal = (fmi2SetRealTYPE *)sym("fmi2SetReal");
+    doStep = (fmi2DoStepTYPE *)sym("fmi2DoStep");
+    getReal = (fmi2GetRealTYPE *)sym("fmi2GetReal");
+    freeInstance = (fmi2FreeInstanceTYPE *)sym("fmi2FreeInstance");
+
+    for (r = 0; r < reps; r++) {
+        double t0, dt;
+        fmi2Component c = instantiate(argv[2], fmi2CoSimulation, argv[3], NULL, &cb, fmi2False, fmi2False);
+        if (!c || setup(c, fmi2False, 0, 0, fmi2False, 0) != fmi2OK ||
+            (n_params && setReal(c, param_vrs, n_params, param_values) != fmi2OK) ||
+            setReal(c, inputs, n_inputs, table[0]) != fmi2OK || enter(c) != fmi2OK || exit_init(c) != fmi2OK) {
+            fprintf(stderr, "cannot instantiate/initialize %s\n", argv[2]);
+            return 1;
+        }
+        t0 = now();
+        for (s = 0; s < steps; s++) {
+            setReal(c, inputs, n_inputs, table[s % ROWS]);
+            if (doStep(c, s * H, H, fmi2True) != fmi2OK) {
+                fprintf(stderr, "fmi2DoStep failed at t = %g\n", s * H);
+                return 1;
+            }
+            getReal(c, &output, 1, &y);
+        }
+        dt = (now() - t0) / steps;
+        if (dt < best) best = dt;
+        freeInstance(c);
+    }
+    if (!isfinite(y)) return 1;
+    printf("cdylib %s: %.3f us per step (best of %d x %d), last output %.17g\n", argv[2], best * 1e6, reps, steps, y);
+    dlclose(lib);
+    return 0;
+}
