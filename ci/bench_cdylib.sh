@@ -8,6 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rounds=${1:-3}
+[[ "$rounds" =~ ^[1-9][0-9]*$ ]] || { echo "rounds must be a positive integer, not $rounds" >&2; exit 2; }
 PY=target/venv/bin/python
 [ -x "$PY" ] || { echo "no $PY: run bash ci/venv.sh first" >&2; exit 2; }
 headers=$("$PY" -c 'import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), "c-code"))')
@@ -16,16 +17,27 @@ host=target/cs_step_host
 gcc -std=c99 -D_POSIX_C_SOURCE=200809L -O2 -Wall -Wextra -Werror -I"$headers" \
   tests/fmus/bench/cs_step_host.c -o "$host" -ldl -lm
 
-# guid and the value references of the named variables, from modelDescription/<model>.xml
-guid() { grep -o 'guid="[^"]*"' "modelDescription/$1.xml" | head -1 | cut -d'"' -f2; }
-vr() { grep -o "name=\"$2\" valueReference=\"[0-9]*\"" "modelDescription/$1.xml" | grep -o '[0-9]*"$' | tr -d '"'; }
-
-pid=(target/release/libpid_controller.so pid "$(guid PidController)"
-  "$(vr PidController u_s),$(vr PidController u_m)" "$(vr PidController y)"
-  "$(vr PidController yMax)=1e6,$(vr PidController k)=2" 1000000)
-cylinder=(target/release/libhydraulic_cylinder.so cylinder "$(guid HydraulicCylinder)"
-  "$(vr HydraulicCylinder u),$(vr HydraulicCylinder x),$(vr HydraulicCylinder v)"
-  "$(vr HydraulicCylinder F)" - 100000)
+# The guid and the value references of the named variables, from modelDescription/<model>.xml.
+lookup() {
+  "$PY" - "$@" <<'PYEOF'
+import sys
+import xml.etree.ElementTree as ET
+model, names = sys.argv[1], sys.argv[2:]
+root = ET.parse(f"modelDescription/{model}.xml").getroot()
+vrs = {v.get("name"): v.get("valueReference") for v in root.iter("ScalarVariable")}
+missing = [n for n in names if n not in vrs]
+if missing:
+    sys.exit(f"no variables {missing} in modelDescription/{model}.xml")
+print(root.get("guid"), *(vrs[n] for n in names))
+PYEOF
+}
+# Looked up first, read apart after: a failed lookup stops the script (set -e).
+pid_vars=$(lookup PidController u_s u_m y yMax k)
+cylinder_vars=$(lookup HydraulicCylinder u x v F)
+read -r pid_guid u_s u_m y y_max k <<< "$pid_vars"
+read -r cylinder_guid u x v f <<< "$cylinder_vars"
+pid=(target/release/libpid_controller.so pid "$pid_guid" "$u_s,$u_m" "$y" "$y_max=1e6,$k=2" 1000000)
+cylinder=(target/release/libhydraulic_cylinder.so cylinder "$cylinder_guid" "$u,$x,$v" "$f" - 100000)
 for _ in $(seq "$rounds"); do
   "$host" "${pid[@]}"
   "$host" "${cylinder[@]}"

@@ -2,15 +2,15 @@
 interleaved instances and every exported function; the abuse list; 1000 instantiate/run/free
 cycles of every FMU under valgrind with no leak and no error; and the benchmark's step host
 (tests/fmus/bench/cs_step_host.c) against fmpy."""
+import math
 import os
 import subprocess
 import zipfile
 from pathlib import Path
 
 import fmpy
-import numpy as np
 import pytest
-from fmpy import simulate_fmu
+from fmpy.fmi2 import FMU2Slave
 
 from conftest import require_tool, value_references
 
@@ -136,9 +136,10 @@ def test_valgrind_finds_no_leak_or_error_over_1000_cycles(host, packed, tmp_path
 def test_the_step_host_of_the_benchmark_computes_what_fmpy_does(packed, tmp_path, model, tag, inputs, output,
                                                                  params):
     """tests/fmus/bench/cs_step_host.c (ci/bench_cdylib.sh: the step of the shipped binaries
-    timed beside the bench) does the bench's work: 2000 steps of 1 ms of its motion give the
-    output fmpy's co-simulation gives for the same FMU, inputs and parameters, to 1e-12 of it
-    (the same binary and calls; only the printed digits round)."""
+    timed beside the bench) does the bench's work: 2500 steps of 1 ms of its motion (past the end
+    of its 2000-row table), twice on fresh instances, end at the output fmpy's FMU2Slave gives
+    with the same calls on the same binary, to the last bit. (fmpy's simulate_fmu hands the FMU
+    the steps t_(n+1) - t_n and a tolerance, which moved the outputs by 4e-13 and 9e-13.)"""
     gcc = require_tool("gcc")
     headers = Path(fmpy.__file__).parent / "c-code"
     exe = tmp_path / "cs_step_host"
@@ -146,24 +147,38 @@ def test_the_step_host_of_the_benchmark_computes_what_fmpy_does(packed, tmp_path
                     f"-I{headers}", str(HERE.parent / "fmus" / "bench" / "cs_step_host.c"), "-o", str(exe),
                     "-ldl", "-lm"], check=True)
     fmu = packed / f"{model}.fmu"
-    with zipfile.ZipFile(fmu) as z:
-        z.extract(f"binaries/linux64/{model}.so", tmp_path)
+    unzipped = Path(fmpy.extract(str(fmu), unzipdir=str(tmp_path / "fmu")))
     vrs, guid = value_references(fmu)
-    steps = 2000
-    p = run([str(exe), str(tmp_path / "binaries" / "linux64" / f"{model}.so"), tag, guid,
+    steps, h = 2500, 1e-3
+    p = run([str(exe), str(unzipped / "binaries" / "linux64" / f"{model}.so"), tag, guid,
              ",".join(str(vrs[n]) for n in inputs), str(vrs[output]),
-             ",".join(f"{vrs[n]}={v!r}" for n, v in params.items()) or "-", str(steps), "1"], os.environ)
+             ",".join(f"{vrs[n]}={v!r}" for n, v in params.items()) or "-", str(steps), "2"], os.environ)
     assert p.returncode == 0, p.stdout + p.stderr
     host_y = float(p.stdout.rsplit("last output ", 1)[1])
 
-    # The host's motions (tests/common/motions.rs), one row per communication point.
-    t = np.arange(steps + 1) * 1e-3
-    w = 2 * np.pi
-    columns = {"pid": [np.sin(w * t), np.full_like(t, 0.1)],
-               "cylinder": [0.5 * np.sin(2 * w * t), 0.025 + 0.01 * np.sin(w * t), 0.01 * w * np.cos(w * t)]}[tag]
-    signal = np.array(list(zip(t, *columns)), dtype=[("time", np.float64)] + [(n, np.float64) for n in inputs])
-    r = simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=steps * 1e-3, step_size=1e-3,
-                     output_interval=1e-3, start_values=params, input=signal, output=[output])
-    fmpy_y = r[output][-1]
-    assert np.isfinite(fmpy_y)
-    assert abs(host_y - fmpy_y) <= 1e-12 * max(abs(fmpy_y), 1.0), (host_y, fmpy_y)
+    # The host's motions (tests/common/motions.rs) at every communication point, by the C
+    # library's sin and cos as in the host, which reads them from a table of one 2 s period.
+    w = 2 * math.pi
+
+    def motion(t):
+        return {"pid": [math.sin(w * t), 0.1],
+                "cylinder": [0.5 * math.sin(2 * w * t), 0.025 + 0.01 * math.sin(w * t),
+                             0.01 * w * math.cos(w * t)]}[tag]
+
+    slave = FMU2Slave(guid=guid, unzipDirectory=str(unzipped), modelIdentifier=model, instanceName=tag)
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    if params:
+        slave.setReal([vrs[n] for n in params], list(params.values()))
+    in_vrs = [vrs[n] for n in inputs]
+    slave.setReal(in_vrs, motion(0.0))
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    for k in range(steps):
+        slave.setReal(in_vrs, motion((k % 2000) * h))
+        slave.doStep(k * h, h)
+        fmpy_y = slave.getReal([vrs[output]])[0]
+    slave.terminate()
+    slave.freeInstance()
+    assert math.isfinite(fmpy_y)
+    assert host_y == fmpy_y, (host_y, fmpy_y)

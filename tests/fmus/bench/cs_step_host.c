@@ -3,8 +3,10 @@
  * output, `steps` times; best of `reps` repetitions, each on a fresh instance. The inputs are the
  * bench's motions (tests/common/motions.rs), read from a table of one 2 s period as the bench does.
  * Usage: cs_step_host <lib.so> <pid|cylinder> <guid> <vr_in1,vr_in2[,vr_in3]> <vr_out>
- *                     [param_vr=value,...] [steps = 100000] [reps = 5]
+ *                     [param_vr=value,... or - for none] [steps = 100000] [reps = 5]
  * Prints: cdylib <model>: <us> us per step (best of <reps> x <steps>), last output <y>
+ * The best of the repetitions, each a fresh instance: criterion's rows report the median of
+ * samples on one long-lived instance instead.
  * Build and run: bash ci/bench_cdylib.sh (which also builds the FMU binaries and passes the GUIDs
  * and value references from modelDescription/). */
 #include <dlfcn.h>
@@ -27,7 +29,7 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
     (void)env;
     (void)category;
     va_start(args, message);
-    fprintf(stderr, "[%s %d] ", name, (int)status);
+    fprintf(stderr, "[%s %d] ", name ? name : "?", (int)status);
     vfprintf(stderr, message, args);
     fputc('\n', stderr);
     va_end(args);
@@ -47,6 +49,17 @@ static double now(void) {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* A value reference or a count: the whole of `text` a decimal integer in [min, max], else exit. */
+static long integer(const char *text, long min, long max, const char *what) {
+    char *end;
+    long v = strtol(text, &end, 10);
+    if (end == text || *end != '\0' || v < min || v > max) {
+        fprintf(stderr, "%s = \"%s\" is not an integer in [%ld, %ld]\n", what, text, min, max);
+        exit(2);
+    }
+    return v;
 }
 
 /* The bench's inputs at time t: PID setpoint sin(2 pi t) and measurement 0.1; cylinder valve
@@ -71,7 +84,7 @@ int main(int argc, char **argv) {
     static double table[ROWS][3];
     fmi2ValueReference inputs[3], output, param_vrs[16];
     double param_values[16], best = 1e300, y = 0;
-    int n_inputs = 0, n_params = 0, steps, reps, k, r, s;
+    int n_inputs = 0, n_params = 0, steps, reps, k, r, s, row;
     char *list, *item;
     fmi2InstantiateTYPE *instantiate;
     fmi2SetupExperimentTYPE *setup;
@@ -83,34 +96,41 @@ int main(int argc, char **argv) {
     fmi2FreeInstanceTYPE *freeInstance;
 
     if (argc < 6) {
-        fprintf(stderr, "usage: %s <lib.so> <pid|cylinder> <guid> <vr_in,...> <vr_out> [vr=value,...] [steps] [reps]\n",
-                argv[0]);
+        fprintf(stderr, "usage: %s <lib.so> <pid|cylinder> <guid> <vr_in,...> <vr_out> [vr=value,... or -] "
+                "[steps] [reps]\n", argv[0]);
         return 2;
     }
-    for (list = argv[4], item = strtok(list, ","); item && n_inputs < 3; item = strtok(NULL, ","))
-        inputs[n_inputs++] = (fmi2ValueReference)atoi(item);
-    output = (fmi2ValueReference)atoi(argv[5]);
-    if (argc > 6 && strcmp(argv[6], "-") != 0)
-        for (item = strtok(argv[6], ","); item && n_params < 16; item = strtok(NULL, ",")) {
-            char *eq = strchr(item, '=');
-            if (!eq) {
-                fprintf(stderr, "parameter %s is not vr=value\n", item);
-                return 2;
-            }
-            param_vrs[n_params] = (fmi2ValueReference)atoi(item);
-            param_values[n_params++] = atof(eq + 1);
-        }
-    steps = argc > 7 ? atoi(argv[7]) : 100000;
-    reps = argc > 8 ? atoi(argv[8]) : 5;
-    for (k = 0; k < ROWS; k++)
-        if (motion(argv[2], k * H, table[k]) != n_inputs) {
-            fprintf(stderr, "model %s does not take %d inputs\n", argv[2], n_inputs);
+    for (list = argv[4], item = strtok(list, ","); item; item = strtok(NULL, ",")) {
+        if (n_inputs == 3) {
+            fprintf(stderr, "more than 3 inputs\n");
             return 2;
         }
-    if (steps < 1 || reps < 1) {
-        fprintf(stderr, "steps and reps must be >= 1\n");
-        return 2;
+        inputs[n_inputs++] = (fmi2ValueReference)integer(item, 0, 0xffffffffL, "input value reference");
     }
+    output = (fmi2ValueReference)integer(argv[5], 0, 0xffffffffL, "output value reference");
+    if (argc > 6 && strcmp(argv[6], "-") != 0)
+        for (item = strtok(argv[6], ","); item; item = strtok(NULL, ",")) {
+            char *eq = strchr(item, '='), *end;
+            if (!eq || n_params == 16) {
+                fprintf(stderr, "parameter %s is not vr=value, or more than 16 parameters\n", item);
+                return 2;
+            }
+            *eq = '\0';
+            param_vrs[n_params] = (fmi2ValueReference)integer(item, 0, 0xffffffffL, "parameter value reference");
+            param_values[n_params] = strtod(eq + 1, &end);
+            if (end == eq + 1 || *end != '\0') {
+                fprintf(stderr, "parameter value \"%s\" is not a number\n", eq + 1);
+                return 2;
+            }
+            n_params++;
+        }
+    steps = argc > 7 ? (int)integer(argv[7], 1, 1000000000L, "steps") : 100000;
+    reps = argc > 8 ? (int)integer(argv[8], 1, 1000, "reps") : 5;
+    for (k = 0; k < ROWS; k++)
+        if (n_inputs == 0 || motion(argv[2], k * H, table[k]) != n_inputs) {
+            fprintf(stderr, "model %s does not take %d inputs (pid takes 2, cylinder 3)\n", argv[2], n_inputs);
+            return 2;
+        }
     lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
     if (!lib) {
         fprintf(stderr, "%s\n", dlerror());
@@ -135,13 +155,12 @@ int main(int argc, char **argv) {
             return 1;
         }
         t0 = now();
-        for (s = 0; s < steps; s++) {
-            setReal(c, inputs, n_inputs, table[s % ROWS]);
-            if (doStep(c, s * H, H, fmi2True) != fmi2OK) {
-                fprintf(stderr, "fmi2DoStep failed at t = %g\n", s * H);
+        for (s = 0, row = 0; s < steps; s++, row = row + 1 == ROWS ? 0 : row + 1) {
+            if (setReal(c, inputs, n_inputs, table[row]) != fmi2OK || doStep(c, s * H, H, fmi2True) != fmi2OK ||
+                getReal(c, &output, 1, &y) != fmi2OK) {
+                fprintf(stderr, "the step at t = %g failed\n", s * H);
                 return 1;
             }
-            getReal(c, &output, 1, &y);
         }
         dt = (now() - t0) / steps;
         if (dt < best) best = dt;
