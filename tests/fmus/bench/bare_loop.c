@@ -5,61 +5,20 @@
  * Prints: bare_c instances=N steps=S ns_per_fmu_step=X
  * Build: gcc -std=c99 -D_POSIX_C_SOURCE=200809L -O2 -Wall -Wextra -Werror -I<fmpy/c-code>
  *        bare_loop.c -o bare_loop -ldl */
-#include <dlfcn.h>
-#include <stdarg.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <time.h>
-
-#include "fmi2Functions.h"
+#include "bench_host.h"
 
 #define DAHLQUIST_GUID "{a5f2520a-4b53-4ebd-8c10-df7db49a4e85}" /* tests/fmus/Dahlquist */
 #define VR_X 0
 #define H 1e-3
 
-static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status, fmi2String category,
-                   fmi2String message, ...) {
-    va_list args;
-    (void)env;
-    (void)category;
-    va_start(args, message);
-    fprintf(stderr, "[%s %d] ", name, (int)status);
-    vfprintf(stderr, message, args);
-    fputc('\n', stderr);
-    va_end(args);
-}
-
-static void *lib;
-static void *sym(const char *name) {
-    void *p = dlsym(lib, name);
-    if (!p) {
-        fprintf(stderr, "missing symbol %s\n", name);
-        exit(2);
-    }
-    return p;
-}
-
-static double now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
 int main(int argc, char **argv) {
+    Fmi2 fmi;
     const fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
     const fmi2ValueReference vr = VR_X;
     fmi2Component c[64];
     double best = 1e300, sum = 0;
     int n, steps, rep, i, s;
     const char *guid;
-    fmi2InstantiateTYPE *instantiate;
-    fmi2SetupExperimentTYPE *setup;
-    fmi2EnterInitializationModeTYPE *enter;
-    fmi2ExitInitializationModeTYPE *exit_init;
-    fmi2DoStepTYPE *doStep;
-    fmi2GetRealTYPE *getReal;
-    fmi2TerminateTYPE *terminate;
-    fmi2FreeInstanceTYPE *freeInstance;
 
     if (argc < 3) {
         fprintf(stderr, "usage: %s <Dahlquist.so> <instances> [steps] [guid]\n", argv[0]);
@@ -72,28 +31,16 @@ int main(int argc, char **argv) {
         fprintf(stderr, "instances must be 1..64 and steps >= 1\n");
         return 2;
     }
-    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
-    if (!lib) {
-        fprintf(stderr, "%s\n", dlerror());
-        return 2;
-    }
-    instantiate = (fmi2InstantiateTYPE *)sym("fmi2Instantiate");
-    setup = (fmi2SetupExperimentTYPE *)sym("fmi2SetupExperiment");
-    enter = (fmi2EnterInitializationModeTYPE *)sym("fmi2EnterInitializationMode");
-    exit_init = (fmi2ExitInitializationModeTYPE *)sym("fmi2ExitInitializationMode");
-    doStep = (fmi2DoStepTYPE *)sym("fmi2DoStep");
-    getReal = (fmi2GetRealTYPE *)sym("fmi2GetReal");
-    terminate = (fmi2TerminateTYPE *)sym("fmi2Terminate");
-    freeInstance = (fmi2FreeInstanceTYPE *)sym("fmi2FreeInstance");
+    fmi = load_fmi2(argv[1]);
 
     for (rep = 0; rep < 7; rep++) {
         double t0, dt;
         for (i = 0; i < n; i++) {
             char name[16];
             snprintf(name, sizeof name, "d%d", i);
-            c[i] = instantiate(name, fmi2CoSimulation, guid, NULL, &cb, fmi2False, fmi2False);
-            if (!c[i] || setup(c[i], fmi2False, 0, 0, fmi2False, 0) != fmi2OK || enter(c[i]) != fmi2OK ||
-                exit_init(c[i]) != fmi2OK) {
+            c[i] = fmi.instantiate(name, fmi2CoSimulation, guid, NULL, &cb, fmi2False, fmi2False);
+            if (!c[i] || fmi.setupExperiment(c[i], fmi2False, 0, 0, fmi2False, 0) != fmi2OK ||
+                fmi.enterInitializationMode(c[i]) != fmi2OK || fmi.exitInitializationMode(c[i]) != fmi2OK) {
                 fprintf(stderr, "cannot instantiate/initialize instance %d\n", i);
                 return 1;
             }
@@ -102,26 +49,26 @@ int main(int argc, char **argv) {
         for (s = 0; s < steps; s++) {
             const double t = s * H;
             for (i = 0; i < n; i++)
-                if (doStep(c[i], t, H, fmi2True) != fmi2OK) {
+                if (fmi.doStep(c[i], t, H, fmi2True) != fmi2OK) {
                     fprintf(stderr, "fmi2DoStep failed at t = %g\n", t);
                     return 1;
                 }
             for (i = 0; i < n; i++) {
                 double x;
-                getReal(c[i], &vr, 1, &x);
+                fmi.getReal(c[i], &vr, 1, &x);
                 sum += x;
             }
         }
         dt = now() - t0;
         if (dt < best) best = dt;
         for (i = 0; i < n; i++) {
-            terminate(c[i]);
-            freeInstance(c[i]);
+            fmi.terminate(c[i]);
+            fmi.freeInstance(c[i]);
         }
     }
     /* sum keeps the getReal calls observable; every x is in (0, 1] */
     if (!(sum > 0)) return 1;
     printf("bare_c instances=%d steps=%d ns_per_fmu_step=%.1f\n", n, steps, best * 1e9 / ((double)steps * n));
-    dlclose(lib);
+    dlclose(fmi.lib);
     return 0;
 }

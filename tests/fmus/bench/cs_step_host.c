@@ -9,47 +9,14 @@
  * samples on one long-lived instance instead.
  * Build and run: bash ci/bench_cdylib.sh (which also builds the FMU binaries and passes the GUIDs
  * and value references from modelDescription/). */
-#include <dlfcn.h>
 #include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
-#include "fmi2Functions.h"
+#include "bench_host.h"
 
 #define H 1e-3
 #define ROWS 2000
 #define TWO_PI 6.283185307179586
-
-static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status, fmi2String category,
-                   fmi2String message, ...) {
-    va_list args;
-    (void)env;
-    (void)category;
-    va_start(args, message);
-    fprintf(stderr, "[%s %d] ", name ? name : "?", (int)status);
-    vfprintf(stderr, message, args);
-    fputc('\n', stderr);
-    va_end(args);
-}
-
-static void *lib;
-static void *sym(const char *name) {
-    void *p = dlsym(lib, name);
-    if (!p) {
-        fprintf(stderr, "missing symbol %s\n", name);
-        exit(2);
-    }
-    return p;
-}
-
-static double now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 /* A value reference or a count: the whole of `text` a decimal integer in [min, max], else exit. */
 static long integer(const char *text, long min, long max, const char *what) {
@@ -80,20 +47,13 @@ static int motion(const char *model, double t, double *u) {
 }
 
 int main(int argc, char **argv) {
+    Fmi2 fmi;
     const fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
     static double table[ROWS][3];
     fmi2ValueReference inputs[3], output, param_vrs[16];
     double param_values[16], best = 1e300, y = 0;
     int n_inputs = 0, n_params = 0, steps, reps, k, r, s, row;
     char *list, *item;
-    fmi2InstantiateTYPE *instantiate;
-    fmi2SetupExperimentTYPE *setup;
-    fmi2EnterInitializationModeTYPE *enter;
-    fmi2ExitInitializationModeTYPE *exit_init;
-    fmi2SetRealTYPE *setReal;
-    fmi2DoStepTYPE *doStep;
-    fmi2GetRealTYPE *getReal;
-    fmi2FreeInstanceTYPE *freeInstance;
 
     if (argc < 6) {
         fprintf(stderr, "usage: %s <lib.so> <pid|cylinder> <guid> <vr_in,...> <vr_out> [vr=value,... or -] "
@@ -131,43 +91,32 @@ int main(int argc, char **argv) {
             fprintf(stderr, "model %s does not take %d inputs (pid takes 2, cylinder 3)\n", argv[2], n_inputs);
             return 2;
         }
-    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
-    if (!lib) {
-        fprintf(stderr, "%s\n", dlerror());
-        return 2;
-    }
-    instantiate = (fmi2InstantiateTYPE *)sym("fmi2Instantiate");
-    setup = (fmi2SetupExperimentTYPE *)sym("fmi2SetupExperiment");
-    enter = (fmi2EnterInitializationModeTYPE *)sym("fmi2EnterInitializationMode");
-    exit_init = (fmi2ExitInitializationModeTYPE *)sym("fmi2ExitInitializationMode");
-    setReal = (fmi2SetRealTYPE *)sym("fmi2SetReal");
-    doStep = (fmi2DoStepTYPE *)sym("fmi2DoStep");
-    getReal = (fmi2GetRealTYPE *)sym("fmi2GetReal");
-    freeInstance = (fmi2FreeInstanceTYPE *)sym("fmi2FreeInstance");
+    fmi = load_fmi2(argv[1]);
 
     for (r = 0; r < reps; r++) {
         double t0, dt;
-        fmi2Component c = instantiate(argv[2], fmi2CoSimulation, argv[3], NULL, &cb, fmi2False, fmi2False);
-        if (!c || setup(c, fmi2False, 0, 0, fmi2False, 0) != fmi2OK ||
-            (n_params && setReal(c, param_vrs, n_params, param_values) != fmi2OK) ||
-            setReal(c, inputs, n_inputs, table[0]) != fmi2OK || enter(c) != fmi2OK || exit_init(c) != fmi2OK) {
+        fmi2Component c = fmi.instantiate(argv[2], fmi2CoSimulation, argv[3], NULL, &cb, fmi2False, fmi2False);
+        if (!c || fmi.setupExperiment(c, fmi2False, 0, 0, fmi2False, 0) != fmi2OK ||
+            (n_params && fmi.setReal(c, param_vrs, n_params, param_values) != fmi2OK) ||
+            fmi.setReal(c, inputs, n_inputs, table[0]) != fmi2OK || fmi.enterInitializationMode(c) != fmi2OK ||
+            fmi.exitInitializationMode(c) != fmi2OK) {
             fprintf(stderr, "cannot instantiate/initialize %s\n", argv[2]);
             return 1;
         }
         t0 = now();
         for (s = 0, row = 0; s < steps; s++, row = row + 1 == ROWS ? 0 : row + 1) {
-            if (setReal(c, inputs, n_inputs, table[row]) != fmi2OK || doStep(c, s * H, H, fmi2True) != fmi2OK ||
-                getReal(c, &output, 1, &y) != fmi2OK) {
+            if (fmi.setReal(c, inputs, n_inputs, table[row]) != fmi2OK || fmi.doStep(c, s * H, H, fmi2True) != fmi2OK ||
+                fmi.getReal(c, &output, 1, &y) != fmi2OK) {
                 fprintf(stderr, "the step at t = %g failed\n", s * H);
                 return 1;
             }
         }
         dt = (now() - t0) / steps;
         if (dt < best) best = dt;
-        freeInstance(c);
+        fmi.freeInstance(c);
     }
     if (!isfinite(y)) return 1;
     printf("cdylib %s: %.3f us per step (best of %d x %d), last output %.17g\n", argv[2], best * 1e6, reps, steps, y);
-    dlclose(lib);
+    dlclose(fmi.lib);
     return 0;
 }
