@@ -14,7 +14,7 @@ PY=target/venv/bin/python
 headers=$("$PY" -c 'import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), "c-code"))')
 cargo build --quiet --release -p pid_controller -p hydraulic_cylinder --features fmu
 host=target/cs_step_host
-gcc -std=c99 -D_POSIX_C_SOURCE=200809L -O2 -Wall -Wextra -Werror -I"$headers" \
+gcc -std=c99 -D_POSIX_C_SOURCE=200809L -O2 -fno-builtin -Wall -Wextra -Werror -I"$headers" \
   tests/fmus/bench/cs_step_host.c -o "$host" -ldl -lm
 
 # The guid and the value references of the named variables, from modelDescription/<model>.xml.

@@ -143,9 +143,11 @@ def test_the_step_host_of_the_benchmark_computes_what_fmpy_does(packed, tmp_path
     gcc = require_tool("gcc")
     headers = Path(fmpy.__file__).parent / "c-code"
     exe = tmp_path / "cs_step_host"
-    subprocess.run([gcc, "-std=c99", "-D_POSIX_C_SOURCE=200809L", "-O2", "-Wall", "-Wextra", "-Werror",
-                    f"-I{headers}", str(HERE.parent / "fmus" / "bench" / "cs_step_host.c"), "-o", str(exe),
-                    "-ldl", "-lm"], check=True)
+    # As ci/bench_cdylib.sh builds it; -fno-builtin keeps the table's sin and cos the C library's
+    # own calls (gcc would merge them into sincos, which may differ from sin by an ulp).
+    subprocess.run([gcc, "-std=c99", "-D_POSIX_C_SOURCE=200809L", "-O2", "-fno-builtin", "-Wall", "-Wextra",
+                    "-Werror", f"-I{headers}", str(HERE.parent / "fmus" / "bench" / "cs_step_host.c"), "-o",
+                    str(exe), "-ldl", "-lm"], check=True)
     fmu = packed / f"{model}.fmu"
     unzipped = Path(fmpy.extract(str(fmu), unzipdir=str(tmp_path / "fmu")))
     vrs, guid = value_references(fmu)
