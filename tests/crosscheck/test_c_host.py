@@ -17,15 +17,20 @@ from conftest import require_tool, value_references
 HERE = Path(__file__).resolve().parent
 
 
-@pytest.fixture(scope="session")
-def host(tmp_path_factory) -> Path:
+def build_host(source: Path, exe: Path, *flags: str) -> Path:
+    """`source` compiled by gcc against the FMI 2.0 headers of the fmpy wheel, warnings as errors."""
     gcc = require_tool("gcc")
     headers = Path(fmpy.__file__).parent / "c-code"
     assert (headers / "fmi2Functions.h").exists(), headers
-    exe = tmp_path_factory.mktemp("host") / "c_host"
-    subprocess.run([gcc, "-std=c99", "-D_DEFAULT_SOURCE", "-Wall", "-Wextra", "-Werror", "-g", "-O1",
-                    f"-I{headers}", str(HERE / "c_host.c"), "-o", str(exe), "-ldl", "-lm"], check=True)
+    subprocess.run([gcc, "-std=c99", *flags, "-Wall", "-Wextra", "-Werror", f"-I{headers}", str(source), "-o",
+                    str(exe), "-ldl", "-lm"], check=True)
     return exe
+
+
+@pytest.fixture(scope="session")
+def host(tmp_path_factory) -> Path:
+    return build_host(HERE / "c_host.c", tmp_path_factory.mktemp("host") / "c_host", "-D_DEFAULT_SOURCE", "-g",
+                      "-O1")
 
 
 @pytest.fixture(scope="session")
@@ -140,14 +145,10 @@ def test_the_step_host_of_the_benchmark_computes_what_fmpy_does(packed, tmp_path
     of its 2000-row table), twice on fresh instances, end at the output fmpy's FMU2Slave gives
     with the same calls on the same binary, to the last bit. (fmpy's simulate_fmu hands the FMU
     the steps t_(n+1) - t_n and a tolerance, which moved the outputs by 4e-13 and 9e-13.)"""
-    gcc = require_tool("gcc")
-    headers = Path(fmpy.__file__).parent / "c-code"
-    exe = tmp_path / "cs_step_host"
     # As ci/bench_cdylib.sh builds it; -fno-builtin keeps the table's sin and cos the C library's
     # own calls (gcc would merge them into sincos, which may differ from sin by an ulp).
-    subprocess.run([gcc, "-std=c99", "-D_POSIX_C_SOURCE=200809L", "-O2", "-fno-builtin", "-Wall", "-Wextra",
-                    "-Werror", f"-I{headers}", str(HERE.parent / "fmus" / "bench" / "cs_step_host.c"), "-o",
-                    str(exe), "-ldl", "-lm"], check=True)
+    exe = build_host(HERE.parent / "fmus" / "bench" / "cs_step_host.c", tmp_path / "cs_step_host",
+                     "-D_POSIX_C_SOURCE=200809L", "-O2", "-fno-builtin")
     fmu = packed / f"{model}.fmu"
     unzipped = Path(fmpy.extract(str(fmu), unzipdir=str(tmp_path / "fmu")))
     vrs, guid = value_references(fmu)
