@@ -42,8 +42,9 @@ const INDEPENDENT_RTOL: f64 = 1e-14;
 /// another platform's libm.
 const REFERENCE_AGREEMENT: f64 = 2e-9;
 /// How far the reference may move when its local tolerance is 10 times looser: it has converged
-/// far below the 1e-9 the tests ask of the FMU's path.
-const REFERENCE_CONVERGED: f64 = 1e-11;
+/// far below the 1e-9 the tests ask of the FMU's path (measured worst 1.7e-11, the cylinder over
+/// its motion's whole period at H = 1e-3 s; below 1e-11 over the first half period).
+const REFERENCE_CONVERGED: f64 = 5e-11;
 
 /// States at every communication point up to `t_end`, with `inputs` applied before each step
 /// (returning the inputs that follow polynomials over it, if any); `step` integrates one step
@@ -241,19 +242,23 @@ fn pid_bench_setpoint_sine() {
     });
 }
 
+/// Over one whole period of the motion (1 s): the valve with the rod's motion (0-0.5 s) and
+/// against it (0.5-1 s), where each chamber in turn is drawn down towards vacuum and its cavity
+/// collapses.
 #[test]
 fn cylinder_valve_driven_motion() {
-    check("Cylinder motion", Cyl::default(), 0.5, |m, t| {
+    check("Cylinder motion", Cyl::default(), 1.0, |m, t| {
         [m.u, m.x, m.v] = motion(t);
     });
 }
 
 /// Beyond the cases: the pneumatic motor, whose efficiency blend switches with the sign
-/// of the power and whose harmonic drive is stiff, at the same bound as the others. RODAS4 (its
-/// integrator) measured worst 0.43 x the tolerance (H = 1e-2 s, 1e-9), with second-order valves
-/// and hysteresis 0.75 x (H = 1e-2 s, 1e-9); diffsol's ESDIRK34, its
-/// integrator before, ended 1.04 x off at 1e-6 and 4-6 x at 1e-9
-/// (`GLOBAL_ERROR_METHOD=esdirk34 GLOBAL_ERROR_REPORT_ONLY=1`).
+/// of the power and whose harmonic drive is stiff, at the same bound as the others, over one
+/// whole period of its motion (2 s: the valves at 1 Hz, the shaft at 0.5 Hz). RODAS4 (its
+/// integrator) measured worst 0.26 x the tolerance (H = 1e-2 s, 1e-9), with second-order valves
+/// and hysteresis 0.57 x (H = 1e-2 s, 1e-9); over the first quarter period, 0.43 x and 0.75 x.
+/// Diffsol's ESDIRK34, its integrator before, ended 1.04 x off at 1e-6 and 4-6 x at 1e-9 over
+/// that quarter (`GLOBAL_ERROR_METHOD=esdirk34 GLOBAL_ERROR_REPORT_ONLY=1`).
 #[test]
 fn pneumatic_motor_valves_modulating() {
     let inputs = |m: &mut Pm, t: f64| {
@@ -263,7 +268,7 @@ fn pneumatic_motor_valves_modulating() {
     check_within(
         "PneumaticMotor",
         Pm::default(),
-        0.5,
+        2.0,
         inputs,
         &[(1e-6, 1.0), (1e-9, 1.0)],
     );
@@ -275,7 +280,7 @@ fn pneumatic_motor_valves_modulating() {
             hysteresis: 0.5,
             ..Pm::default()
         },
-        0.5,
+        2.0,
         inputs,
         &[(1e-6, 1.0), (1e-9, 1.0)],
     );
@@ -285,6 +290,13 @@ fn pneumatic_motor_valves_modulating() {
 /// master with `fmi2SetRealInputDerivatives` gives them: the fast path then integrates with the
 /// stages' `h d_i df/dt` term (df/du du/dt), which this checks against the reference driven the
 /// same way.
+///
+/// Over the first half period only: over the second, where the valve works against the rod,
+/// chamber B is drawn down to 3 kPa above the vapour pressure (5 kPa absolute) and then refills,
+/// its pressure rising 8 MPa in 2 ms at t = 0.81 s, and the error in the time of that rise leaves
+/// RODAS4 up to 1.7 x the tolerance off at 1e-6 (H = 1e-3 s) and 4-17 x at 1e-9; diffsol's BDF
+/// 3-23 x and ESDIRK34 39-48 x at 1e-9, at their own local tolerances (docs/benchmark-history.md,
+/// "After 7e1fbcc"). The held inputs above pass over the whole period.
 #[test]
 fn cylinder_valve_driven_motion_with_input_slopes() {
     let inputs = |m: &mut Cyl, t: f64| {

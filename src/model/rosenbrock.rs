@@ -38,8 +38,9 @@
 //! errors it extrapolates from was below the floor of 1e-2 (the floored error would overstate the
 //! fall: the smaller of the two then). On the bench's held-input cylinder: 5.24 -> 4.75
 //! internal steps per 1 ms step (rejections 0.10 both ways), the motor and the inputs with
-//! slopes within 1 %; every global error of `tests/global_error.rs` within 0.75 x the tolerance
-//! (0.64 x with the smaller always). Errors are measured in the RMS norm of the estimate over
+//! slopes within 1 %; every global error of `tests/global_error.rs` as it then was (half the
+//! cylinder's period, a quarter of the motor's) within 0.75 x the tolerance (0.64 x with the
+//! smaller always). Errors are measured in the RMS norm of the estimate over
 //! `atol_i + rtol max(|x_i|, |x_new_i|)` with `atol_i = rtol * nominal_i`, the rule of the
 //! diffsol path.
 //!

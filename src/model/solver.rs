@@ -91,11 +91,15 @@ impl Method {
     /// `rtol = tolerance * tolerance_factor()` every state at every communication point stays
     /// within `tolerance` times its range of a tight reference (`tests/global_error.rs`: PID
     /// analytic cases, the cylinder's valve-driven motion, the pneumatic motor with its valves
-    /// modulating, at H = 1e-4, 1e-3, 1e-2 s). RODAS4's global error there reaches 15 x its local
-    /// tolerance (measured worst: the pneumatic motor with second-order valves and hysteresis at
-    /// H = 1e-2 s and 1e-9, 0.75 x the tolerance; the cylinder with input slopes 14 x at H = 1e-2 s
-    /// and 13 x at 1e-3 s and 1e-6, where the spool's slow mode gathers the error of about ten
-    /// steps), hence 0.05; diffsol's schemes
+    /// modulating, at H = 1e-4, 1e-3, 1e-2 s). RODAS4's global error there reaches 14 x its local
+    /// tolerance (measured worst: the cylinder with input slopes at H = 1e-2 s and 1e-6, 0.72 x
+    /// the tolerance, where the spool's slow mode gathers the error of about ten steps; the
+    /// pneumatic motor with second-order valves and hysteresis over its motion's whole period at
+    /// H = 1e-2 s and 1e-9, 0.57 x; the held-input cylinder over its whole period 0.46 x at
+    /// 1e-3 s and 1e-6), hence 0.05. Not covered: the cylinder with input slopes over the second
+    /// half of its period, where a chamber drawn down near vacuum refills within 2 ms (RODAS4 up
+    /// to 1.7 x the tolerance off at 1e-6 and 4-17 x at 1e-9, diffsol's BDF and ESDIRK34 3-48 x;
+    /// see that test's doc). Diffsol's schemes
     /// end up to 25 times their local tolerance off on the PID's derivative kick and hundreds of
     /// times on the pneumatic motor, hence their blanket 1e-3 (with which ESDIRK34 still ends 4-6
     /// x the tolerance off on the motor at 1e-9: `GLOBAL_ERROR_METHOD=esdirk34
