@@ -270,7 +270,7 @@ fn output_derivatives_include_the_input_rates_and_explicit_time() {
 }
 
 #[test]
-fn an_input_rate_is_the_end_slope_after_a_driven_step_and_zero_after_a_held_one() {
+fn an_input_rate_is_the_end_slope_after_a_driven_step_and_zero_once_held() {
     use pid_controller::PidController as Pid;
     // PI controller, unlimited: y = k (wp u_s - u_m + x_i), der(x_i) = (u_s - u_m)/Ti, so
     // dy/dt = k (wp du_s/dt + (u_s - u_m)/Ti) with du_s/dt the rate fmi2GetRealOutputDerivatives
@@ -314,6 +314,37 @@ fn an_input_rate_is_the_end_slope_after_a_driven_step_and_zero_after_a_held_one(
         expected(d1 + d2 * h),
         1e-12,
         "after the driven step (end slope)",
+    );
+    // A new value set without derivatives: the next step holds it, so its rate is zero at once;
+    // derivatives set at this point, before or after the value, give the rate again.
+    let y_before = f.get("y");
+    assert_eq!(f.set("u_s", end), fmi2OK);
+    close(
+        dy_dt(),
+        expected(0.0),
+        1e-12,
+        "the value set again (rate 0)",
+    );
+    assert_eq!(
+        unsafe { x::set_real_input_derivatives::<Pid>(f.c, &us, 1, &1, &d1) },
+        fmi2OK
+    );
+    assert_eq!(f.set("u_s", end), fmi2OK);
+    close(
+        dy_dt(),
+        expected(d1),
+        1e-12,
+        "derivatives, then the value (rate d1)",
+    );
+    assert_eq!(
+        unsafe { x::set_real_input_derivatives::<Pid>(f.c, &us, 1, &1, &0.0) },
+        fmi2OK
+    );
+    close(
+        f.get("y"),
+        y_before,
+        1e-12,
+        "y unchanged by setting its input's value again",
     );
     assert_eq!(f.step(h, h), fmi2OK);
     close(f.get("u_s"), end, 1e-12, "u_s held over the next step");

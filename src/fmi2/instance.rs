@@ -639,10 +639,26 @@ impl<M: Model> Instance<M> {
             } else {
                 self.data.model.set_real(vr, value);
                 self.data.model.on_set(vr);
+                self.hold_unless_driven(vr);
             }
         }
         self.changed();
         Ok(status)
+    }
+
+    /// A Real input given a value without derivatives at this communication point is held from
+    /// it: its rate (what `fmi2GetRealOutputDerivatives` uses) is zero, not the end slope of the
+    /// polynomial it followed over the last step.
+    #[inline]
+    fn hold_unless_driven(&mut self, vr: u32) {
+        if self.vars[vr as usize].causality != Causality::Input {
+            return;
+        }
+        if let Some(k) = self.real_inputs.iter().position(|&i| i == vr) {
+            if self.data.input_derivatives[k] == [0.0; 3] {
+                self.data.input_rates[k] = 0.0;
+            }
+        }
     }
 
     /// `fmi2SetInteger`: as [`Self::set_real`].
@@ -1049,7 +1065,8 @@ impl<M: Model> Instance<M> {
     /// `fmi2GetRealOutputDerivatives` (order 1): `dy/dt = dy/dx dx/dt + dy/du du/dt + dy/dt|x,u`
     /// from the model's Jacobian at the current time, states and inputs, with the inputs'
     /// current rates (after a step: the slopes of their polynomials at its end; zero for held
-    /// inputs), and the explicit time dependence by a central difference.
+    /// inputs and for an input given a new value without derivatives since), and the explicit
+    /// time dependence by a central difference.
     pub fn get_real_output_derivatives(
         &self,
         vrs: &[u32],
