@@ -4,7 +4,9 @@
 //! valve-driven motion of `benches/cs_step.rs` (and the pneumatic motor's, see its test), at
 //! H = 1e-4, 1e-3, 1e-2 s and tol = 1e-6, 1e-9.
 //! The steps run exactly as `fmi2DoStep` runs them: the model's method at
-//! `instance_tolerance(method, tol)`, the workspace and the proposed step kept between steps.
+//! `instance_tolerance(method, tol)`, the workspace and the proposed step kept between steps, each
+//! step from t to t + h (`the_measured_loop_is_the_fmus_own_stepping` checks the cylinder's states
+//! against the FMU's through the C ABI, to the last bit).
 //!
 //! The reference is RODAS4 at local tolerance 1e-14. That it has converged is checked against
 //! itself at 1e-13 (within 1e-11 of the range), that it is not RODAS4 agreeing with itself
@@ -27,6 +29,7 @@ use hydraulic_cylinder::HydraulicCylinder as Cyl;
 use pid_controller::PidController as Pid;
 use pneumatic_motor::PneumaticMotor as Pm;
 
+mod common;
 #[path = "common/motions.rs"]
 #[allow(dead_code)]
 mod motions;
@@ -63,7 +66,8 @@ fn run<M: Model>(
     for i in 0..n {
         let t = i as f64 * h;
         let driven = inputs(&mut m, t);
-        first = step(&mut m, t, (i + 1) as f64 * h, first, &driven);
+        // To t + h, as fmi2DoStep(t, h) integrates (not (i + 1) h, which may differ in the last bit).
+        first = step(&mut m, t, t + h, first, &driven);
         let mut x = vec![0.0; M::N_STATES];
         m.get_states(&mut x);
         out.push(x);
@@ -311,4 +315,69 @@ fn cylinder_valve_driven_motion_with_input_slopes() {
         inputs,
         &[(1e-6, 1.0), (1e-9, 1.0)],
     );
+}
+
+/// The loop the checks above measure is the FMU's own stepping: the cylinder stepped through the
+/// C ABI (`fmi2SetReal`, `fmi2SetRealInputDerivatives`, `fmi2DoStep`, `fmi2GetReal`) ends every
+/// communication step in the same states, to the last bit, as `run` with `integrate_in` at
+/// `instance_tolerance`, held and with input slopes; so the errors above are the FMU's.
+#[test]
+fn the_measured_loop_is_the_fmus_own_stepping() {
+    use exosim::fmi2::abi::fmi2Status::fmi2OK;
+    use exosim::fmi2::export as x;
+    let (h, t_end, tol) = (1e-3, 0.3, 1e-6);
+    let vrs = [Cyl::VR_U, Cyl::VR_X, Cyl::VR_V];
+    for slopes in [false, true] {
+        let inputs = |m: &mut Cyl, t: f64| {
+            let values = motion(t);
+            [m.u, m.x, m.v] = values;
+            if slopes {
+                ramps(&vrs, &values, &motion_rates(t))
+            } else {
+                Vec::new()
+            }
+        };
+        let rtol = instance_tolerance(Cyl::INTEGRATOR, tol);
+        let mut ws = Workspace::new::<Cyl>();
+        let expected = run(Cyl::default(), h, t_end, &inputs, |m, t0, t1, first, d| {
+            let interval = Interval::new(t0, t1, rtol).first_step(first).driven(d);
+            integrate_in(Cyl::INTEGRATOR, m, interval, &mut ws)
+                .unwrap()
+                .last_step
+        });
+        let f = common::Fmu::<Cyl>::initialized(true, &[], &[]);
+        for (k, want) in expected.iter().enumerate() {
+            let t = k as f64 * h;
+            let values = motion(t);
+            assert_eq!(
+                unsafe { x::set_real::<Cyl>(f.c, vrs.as_ptr(), 3, values.as_ptr()) },
+                fmi2OK
+            );
+            if slopes {
+                let rates = motion_rates(t);
+                let status = unsafe {
+                    x::set_real_input_derivatives::<Cyl>(
+                        f.c,
+                        vrs.as_ptr(),
+                        3,
+                        [1; 3].as_ptr(),
+                        rates.as_ptr(),
+                    )
+                };
+                assert_eq!(status, fmi2OK);
+            }
+            assert_eq!(f.step(t, h), fmi2OK, "{:?}", f.messages());
+            let mut got = [0.0; 4];
+            let status =
+                unsafe { x::get_real::<Cyl>(f.c, Cyl::STATE_VRS.as_ptr(), 4, got.as_mut_ptr()) };
+            assert_eq!(status, fmi2OK);
+            for (i, (&g, &w)) in got.iter().zip(want).enumerate() {
+                assert_eq!(
+                    g.to_bits(),
+                    w.to_bits(),
+                    "slopes {slopes}, step {k}, state {i}: the FMU {g:e}, the loop {w:e}"
+                );
+            }
+        }
+    }
 }
