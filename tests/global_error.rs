@@ -2,17 +2,21 @@
 //! every state at every communication point stays within `tol` times the state's range (over
 //! the run) of a tight reference, for the PID analytic cases of physics.md, the cylinder's
 //! valve-driven motion of `benches/cs_step.rs` (and the pneumatic motor's, see its test), at
-//! H = 1e-4, 1e-3, 1e-2 s and tol = 1e-6, 1e-9.
+//! H = 1e-4, 1e-3, 1e-2 s and tol = 1e-6, 1e-9, each motion over a whole period; except the
+//! cylinder with input slopes over the second half of its period, which ends outside the bound
+//! and is held to its measured excess instead (see
+//! `cylinder_with_input_slopes_over_the_second_half_period`).
 //! The steps run exactly as `fmi2DoStep` runs them: the model's method at
 //! `instance_tolerance(method, tol)`, the workspace and the proposed step kept between steps, each
-//! step from t to t + h (`the_measured_loop_is_the_fmus_own_stepping` checks the cylinder's states
-//! against the FMU's through the C ABI, to the last bit).
+//! step from t to t + h (`the_measured_loop_is_the_fmus_own_stepping` checks this loop's states
+//! against the FMU's through the C ABI, to the last bit, for the cylinder and the PID).
 //!
 //! The reference is RODAS4 at local tolerance 1e-14. That it has converged is checked against
-//! itself at 1e-13 (within 1e-11 of the range), that it is not RODAS4 agreeing with itself
-//! against diffsol's BDF at 1e-14 (an independent multistep method): within 2e-9 of the range
-//! (measured worst 8.3e-10, the cylinder with input slopes at H = 1e-2 s; the PID and the motor
-//! within 2.3e-11). BDF converges onto the reference as its tolerance tightens (the cylinder at
+//! itself at 1e-13 (within 5 % of the smallest error a check allows), that it is not RODAS4
+//! agreeing with itself against diffsol's BDF at 1e-14 (an independent multistep method): within
+//! 2e-9 of the range (measured worst 8.3e-10, the cylinder with input slopes at H = 1e-2 s; the
+//! PID and the motor within 2.3e-11, the motor over its whole period within 1.8e-11). BDF
+//! converges onto the reference as its tolerance tightens (the cylinder at
 //! H = 1e-2 s with slopes: 3.2e-8 at 1e-12, 4.6e-9 at 1e-13, 8.3e-10 at 1e-14, no plateau), so
 //! the disagreement left is BDF's own error, and the 1e-9 checks below compare against a
 //! reference that two methods agree on to better than 1e-9. Run with `-- --nocapture` to see the
@@ -44,10 +48,12 @@ const INDEPENDENT_RTOL: f64 = 1e-14;
 /// measured worst 8.3e-10 (the cylinder with input slopes at H = 1e-2 s), allowed 2e-9 for
 /// another platform's libm.
 const REFERENCE_AGREEMENT: f64 = 2e-9;
-/// How far the reference may move when its local tolerance is 10 times looser: it has converged
-/// far below the 1e-9 the tests ask of the FMU's path (measured worst 1.7e-11, the cylinder over
-/// its motion's whole period at H = 1e-3 s; below 1e-11 over the first half period).
-const REFERENCE_CONVERGED: f64 = 5e-11;
+/// How far the reference may move when its local tolerance is 10 times looser, as a fraction of
+/// the smallest error a check allows (5e-11 for the checks within 1e-9): it has converged far
+/// below what the FMU's path is held to (measured worst 1.7e-11, the held-input cylinder over its
+/// motion's whole period at H = 1e-3 s; with input slopes over the whole period 5.4e-11 at
+/// H = 1e-4 s and 1.3e-10 at 1e-3 s, against that case's allowed 2.5e-8).
+const REFERENCE_CONVERGED: f64 = 0.05;
 
 /// States at every communication point up to `t_end`, with `inputs` applied before each step
 /// (returning the inputs that follow polynomials over it, if any); `step` integrates one step
@@ -66,7 +72,8 @@ fn run<M: Model>(
     for i in 0..n {
         let t = i as f64 * h;
         let driven = inputs(&mut m, t);
-        // To t + h, as fmi2DoStep(t, h) integrates (not (i + 1) h, which may differ in the last bit).
+        // To t + h, as fmi2DoStep(t, h) integrates (not (i + 1) h, which may differ in the last
+        // bit).
         first = step(&mut m, t, t + h, first, &driven);
         let mut x = vec![0.0; M::N_STATES];
         m.get_states(&mut x);
@@ -154,8 +161,12 @@ fn check_within<M: Model>(
             agreement <= REFERENCE_AGREEMENT,
             "{name} at H = {h}: the RODAS4 reference is {agreement:e} of a range off BDF"
         );
+        let tightest = tolerances
+            .iter()
+            .map(|&(tol, allowed)| tol * allowed)
+            .fold(f64::INFINITY, f64::min);
         assert!(
-            converged <= REFERENCE_CONVERGED,
+            converged <= REFERENCE_CONVERGED * tightest,
             "{name} at H = {h}: the RODAS4 reference moves {converged:e} of a range at 10x rtol"
         );
         for &(tol, allowed) in tolerances {
@@ -293,91 +304,144 @@ fn pneumatic_motor_valves_modulating() {
 /// The same motion with the inputs given as (value, slope) at each communication point, as a
 /// master with `fmi2SetRealInputDerivatives` gives them: the fast path then integrates with the
 /// stages' `h d_i df/dt` term (df/du du/dt), which this checks against the reference driven the
-/// same way.
-///
-/// Over the first half period only: over the second, where the valve works against the rod,
-/// chamber B is drawn down to 3 kPa above the vapour pressure (5 kPa absolute) and then refills,
-/// its pressure rising 8 MPa in 2 ms at t = 0.81 s, and the error in the time of that rise leaves
-/// RODAS4 up to 1.7 x the tolerance off at 1e-6 (H = 1e-3 s) and 4-17 x at 1e-9; diffsol's BDF
-/// 3-23 x and ESDIRK34 39-48 x at 1e-9, at their own local tolerances (docs/benchmark-history.md,
-/// "After 7e1fbcc"). The held inputs above pass over the whole period.
+/// same way, over the first half of the motion's period (the valve with the rod).
 #[test]
 fn cylinder_valve_driven_motion_with_input_slopes() {
-    let inputs = |m: &mut Cyl, t: f64| {
-        let (values, rates) = (motion(t), motion_rates(t));
-        [m.u, m.x, m.v] = values;
-        ramps(&[Cyl::VR_U, Cyl::VR_X, Cyl::VR_V], &values, &rates)
-    };
     check_within(
         "Cylinder motion, input slopes",
         Cyl::default(),
         0.5,
-        inputs,
+        slopes_of_the_motion,
         &[(1e-6, 1.0), (1e-9, 1.0)],
     );
 }
 
-/// The loop the checks above measure is the FMU's own stepping: the cylinder stepped through the
-/// C ABI (`fmi2SetReal`, `fmi2SetRealInputDerivatives`, `fmi2DoStep`, `fmi2GetReal`) ends every
-/// communication step in the same states, to the last bit, as `run` with `integrate_in` at
-/// `instance_tolerance`, held and with input slopes; so the errors above are the FMU's.
+/// The cylinder's inputs as (value, slope) at each communication point.
+fn slopes_of_the_motion(m: &mut Cyl, t: f64) -> Vec<InputPolynomial> {
+    let (values, rates) = (motion(t), motion_rates(t));
+    [m.u, m.x, m.v] = values;
+    ramps(&[Cyl::VR_U, Cyl::VR_X, Cyl::VR_V], &values, &rates)
+}
+
+/// The known exception, over the whole period: where the valve works against the rod, chamber B
+/// is drawn down to 3 kPa above the vapour pressure (5 kPa absolute) and then refills, its
+/// pressure rising 8 MPa in 2 ms at t = 0.81 s, and the error in the time of that rise leaves
+/// RODAS4 up to 1.7 x the tolerance off at 1e-6 (H = 1e-3 s) and 4-17 x at 1e-9; diffsol's BDF
+/// 3-23 x and ESDIRK34 39-48 x at 1e-9, at their own local tolerances (docs/benchmark-history.md,
+/// "After 7e1fbcc"). Held to those measured excesses with some room (2.5 x at 1e-6, 25 x at
+/// 1e-9), so that it cannot get worse unseen; the held inputs pass over the whole period.
+#[test]
+fn cylinder_with_input_slopes_over_the_second_half_period() {
+    check_within(
+        "Cylinder motion, input slopes, whole period",
+        Cyl::default(),
+        1.0,
+        slopes_of_the_motion,
+        &[(1e-6, 2.5), (1e-9, 25.0)],
+    );
+}
+
+/// The loop the checks above measure is the FMU's own stepping: the model stepped through the
+/// C ABI (`fmi2SetReal`, `fmi2SetRealInputDerivatives`, `fmi2DoStep`, `fmi2GetReal`, the
+/// tolerance set as `solver.relativeTolerance`) ends every communication step in the same
+/// states, to the last bit, as `run` with `integrate_in` at `instance_tolerance`: the cylinder
+/// held and with input slopes over its whole period, and the PID under the bench's setpoint, at
+/// the tolerances 1e-6 and 1e-9, H = 1e-3 s.
 #[test]
 fn the_measured_loop_is_the_fmus_own_stepping() {
+    let h = 1e-3;
+    for tol in [1e-6, 1e-9] {
+        for slopes in [false, true] {
+            let rates = |t: f64| slopes.then(|| motion_rates(t));
+            same_states_through_the_abi(
+                &format!("cylinder, tol {tol:e}, slopes {slopes}"),
+                Cyl::default(),
+                &[("solver.relativeTolerance", tol)],
+                [Cyl::VR_U, Cyl::VR_X, Cyl::VR_V],
+                motion,
+                rates,
+                h,
+                1.0,
+                tol,
+            );
+        }
+        let params = [(Pid::VR_Y_MAX, 1e6), (Pid::VR_K, 2.0)];
+        same_states_through_the_abi(
+            &format!("PID, tol {tol:e}"),
+            pid(&params),
+            &[("yMax", 1e6), ("k", 2.0), ("solver.relativeTolerance", tol)],
+            [Pid::VR_U_S, Pid::VR_U_M],
+            |t| [setpoint(t), 0.1],
+            |_| None,
+            h,
+            1.0,
+            tol,
+        );
+    }
+}
+
+/// `model` stepped by `run` and the same model as an FMU (its parameters `params` by name)
+/// through the C ABI, the inputs `vrs` at `values(t)` and, where `rates(t)` gives them, their
+/// slopes: the states after every step the same to the last bit.
+#[allow(clippy::too_many_arguments)]
+fn same_states_through_the_abi<M: Model, const N: usize>(
+    what: &str,
+    model: M,
+    params: &[(&str, f64)],
+    vrs: [u32; N],
+    values: impl Fn(f64) -> [f64; N],
+    rates: impl Fn(f64) -> Option<[f64; N]>,
+    h: f64,
+    t_end: f64,
+    tol: f64,
+) {
     use exosim::fmi2::abi::fmi2Status::fmi2OK;
     use exosim::fmi2::export as x;
-    let (h, t_end, tol) = (1e-3, 0.3, 1e-6);
-    let vrs = [Cyl::VR_U, Cyl::VR_X, Cyl::VR_V];
-    for slopes in [false, true] {
-        let inputs = |m: &mut Cyl, t: f64| {
-            let values = motion(t);
-            [m.u, m.x, m.v] = values;
-            if slopes {
-                ramps(&vrs, &values, &motion_rates(t))
-            } else {
-                Vec::new()
-            }
-        };
-        let rtol = instance_tolerance(Cyl::INTEGRATOR, tol);
-        let mut ws = Workspace::new::<Cyl>();
-        let expected = run(Cyl::default(), h, t_end, &inputs, |m, t0, t1, first, d| {
-            let interval = Interval::new(t0, t1, rtol).first_step(first).driven(d);
-            integrate_in(Cyl::INTEGRATOR, m, interval, &mut ws)
-                .unwrap()
-                .last_step
-        });
-        let f = common::Fmu::<Cyl>::initialized(true, &[], &[]);
-        for (k, want) in expected.iter().enumerate() {
-            let t = k as f64 * h;
-            let values = motion(t);
+    let inputs = |m: &mut M, t: f64| {
+        let v = values(t);
+        for (&vr, &value) in vrs.iter().zip(&v) {
+            m.set_real(vr, value);
+        }
+        rates(t).map_or_else(Vec::new, |r| ramps(&vrs, &v, &r))
+    };
+    let rtol = instance_tolerance(M::INTEGRATOR, tol);
+    let mut ws = Workspace::new::<M>();
+    let expected = run(model, h, t_end, &inputs, |m, t0, t1, first, d| {
+        let interval = Interval::new(t0, t1, rtol).first_step(first).driven(d);
+        integrate_in(M::INTEGRATOR, m, interval, &mut ws)
+            .unwrap()
+            .last_step
+    });
+    let f = common::Fmu::<M>::initialized(true, params, &[]);
+    for (k, want) in expected.iter().enumerate() {
+        let t = k as f64 * h;
+        let v = values(t);
+        let status = unsafe { x::set_real::<M>(f.c, vrs.as_ptr(), N, v.as_ptr()) };
+        assert_eq!(status, fmi2OK, "{what}");
+        if let Some(r) = rates(t) {
+            let orders = [1; N];
+            let status = unsafe {
+                x::set_real_input_derivatives::<M>(
+                    f.c,
+                    vrs.as_ptr(),
+                    N,
+                    orders.as_ptr(),
+                    r.as_ptr(),
+                )
+            };
+            assert_eq!(status, fmi2OK, "{what}");
+        }
+        assert_eq!(f.step(t, h), fmi2OK, "{what}: {:?}", f.messages());
+        let mut got = vec![0.0; M::N_STATES];
+        let status =
+            unsafe { x::get_real::<M>(f.c, M::STATE_VRS.as_ptr(), M::N_STATES, got.as_mut_ptr()) };
+        assert_eq!(status, fmi2OK, "{what}");
+        for (i, (&g, &w)) in got.iter().zip(want).enumerate() {
             assert_eq!(
-                unsafe { x::set_real::<Cyl>(f.c, vrs.as_ptr(), 3, values.as_ptr()) },
-                fmi2OK
+                g.to_bits(),
+                w.to_bits(),
+                "{what}, step {k}, state {i}: the FMU {g:e}, the loop {w:e}"
             );
-            if slopes {
-                let rates = motion_rates(t);
-                let status = unsafe {
-                    x::set_real_input_derivatives::<Cyl>(
-                        f.c,
-                        vrs.as_ptr(),
-                        3,
-                        [1; 3].as_ptr(),
-                        rates.as_ptr(),
-                    )
-                };
-                assert_eq!(status, fmi2OK);
-            }
-            assert_eq!(f.step(t, h), fmi2OK, "{:?}", f.messages());
-            let mut got = [0.0; 4];
-            let status =
-                unsafe { x::get_real::<Cyl>(f.c, Cyl::STATE_VRS.as_ptr(), 4, got.as_mut_ptr()) };
-            assert_eq!(status, fmi2OK);
-            for (i, (&g, &w)) in got.iter().zip(want).enumerate() {
-                assert_eq!(
-                    g.to_bits(),
-                    w.to_bits(),
-                    "slopes {slopes}, step {k}, state {i}: the FMU {g:e}, the loop {w:e}"
-                );
-            }
         }
     }
 }

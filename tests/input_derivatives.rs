@@ -316,8 +316,7 @@ fn an_input_rate_is_the_end_slope_after_a_driven_step_and_zero_once_held() {
         "after the driven step (end slope)",
     );
     // A new value set without derivatives: the next step holds it, so its rate is zero at once;
-    // derivatives set at this point, before or after the value, give the rate again.
-    let y_before = f.get("y");
+    // derivatives set at this point, after or before the value, give the rate again.
     assert_eq!(f.set("u_s", end), fmi2OK);
     close(
         dy_dt(),
@@ -325,9 +324,18 @@ fn an_input_rate_is_the_end_slope_after_a_driven_step_and_zero_once_held() {
         1e-12,
         "the value set again (rate 0)",
     );
-    assert_eq!(
-        unsafe { x::set_real_input_derivatives::<Pid>(f.c, &us, 1, &1, &d1) },
-        fmi2OK
+    let set_d1 = |d: f64| {
+        assert_eq!(
+            unsafe { x::set_real_input_derivatives::<Pid>(f.c, &us, 1, &1, &d) },
+            fmi2OK
+        );
+    };
+    set_d1(d1);
+    close(
+        dy_dt(),
+        expected(d1),
+        1e-12,
+        "the value, then derivatives (rate d1)",
     );
     assert_eq!(f.set("u_s", end), fmi2OK);
     close(
@@ -336,15 +344,12 @@ fn an_input_rate_is_the_end_slope_after_a_driven_step_and_zero_once_held() {
         1e-12,
         "derivatives, then the value (rate d1)",
     );
-    assert_eq!(
-        unsafe { x::set_real_input_derivatives::<Pid>(f.c, &us, 1, &1, &0.0) },
-        fmi2OK
-    );
+    set_d1(0.0);
     close(
-        f.get("y"),
-        y_before,
+        dy_dt(),
+        expected(0.0),
         1e-12,
-        "y unchanged by setting its input's value again",
+        "the derivative set back to 0 (rate 0)",
     );
     assert_eq!(f.step(h, h), fmi2OK);
     close(f.get("u_s"), end, 1e-12, "u_s held over the next step");

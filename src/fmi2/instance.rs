@@ -107,7 +107,8 @@ pub struct Snapshot<M: Model> {
     /// `fmi2SetRealInputDerivatives` for the next `fmi2DoStep` (zero: the input is held).
     pub input_derivatives: Vec<[f64; 3]>,
     /// Per Real input: its rate of change now (what `fmi2GetRealOutputDerivatives` uses): the
-    /// order-1 derivative set, or the polynomial's slope at the end of the last step.
+    /// order-1 derivative set, or the polynomial's slope at the end of the last step; zero once
+    /// `fmi2SetReal` gives the input a value without derivatives at this communication point.
     pub input_rates: Vec<f64>,
 }
 

@@ -99,14 +99,16 @@ impl Method {
     /// 1e-3 s and 1e-6), hence 0.05. Not covered: the cylinder with input slopes over the second
     /// half of its period, where a chamber drawn down near vacuum refills within 2 ms (RODAS4 up
     /// to 1.7 x the tolerance off at 1e-6 and 4-17 x at 1e-9, diffsol's BDF and ESDIRK34 3-48 x;
-    /// see that test's doc). Diffsol's schemes
+    /// `cylinder_with_input_slopes_over_the_second_half_period`). Diffsol's schemes
     /// end up to 25 times their local tolerance off on the PID's derivative kick and hundreds of
     /// times on the pneumatic motor, hence their blanket 1e-3 (with which ESDIRK34 still ends 4-6
     /// x the tolerance off on the motor at 1e-9: `GLOBAL_ERROR_METHOD=esdirk34
-    /// GLOBAL_ERROR_REPORT_ONLY=1 cargo test --release --test global_error pneumatic`). ROS4,
+    /// GLOBAL_ERROR_REPORT_ONLY=1 cargo test --release --test global_error pneumatic`, over the
+    /// test's former quarter period of the motor). ROS4,
     /// not stiffly accurate, ends up to 55 x its local tolerance off at 0.005 (the cylinder with
     /// input slopes, H = 1e-3 s, 1e-9), all three models within 0.28 x the tolerance
-    /// (`GLOBAL_ERROR_METHOD=ros4`); at 0.01 the motor at H = 1e-2 s and 1e-9 ends 0.97 x off
+    /// (`GLOBAL_ERROR_METHOD=ros4`, over the former windows: half the cylinder's period, a quarter
+    /// of the motor's); at 0.01 the motor at H = 1e-2 s and 1e-9 ends 0.97 x off
     /// (97 x), too close to the bound, so 0.005 (the PID, the model on ROS4, then takes 1.06
     /// internal steps per 1 ms step of the bench instead of 1.05, within 0.06 x the tolerance).
     pub fn tolerance_factor(self) -> f64 {
