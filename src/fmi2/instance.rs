@@ -231,11 +231,16 @@ pub struct Instance<M: Model> {
     clamped: Vec<bool>,
     /// Value references of the model's Real inputs.
     real_inputs: Vec<u32>,
+    /// Per variable: its index among `real_inputs`, or `NOT_A_REAL_INPUT`.
+    real_input_index: Vec<u32>,
     /// The driven inputs of the current step (kept so that its capacity is reused).
     driven: Vec<solver::InputPolynomial>,
     /// The integrator's scratch (not part of the saved state).
     workspace: solver::Workspace,
 }
+
+/// `Instance::real_input_index` of a variable that is not a Real input.
+const NOT_A_REAL_INPUT: u32 = u32::MAX;
 
 // SAFETY: the logger callback and the environment pointer belong to the host, which the FMI
 // standard obliges to use an instance from one thread at a time; nothing else is shared.
@@ -269,6 +274,14 @@ impl<M: Model> Instance<M> {
             outputs_valid: false,
             totals: SolverTotals::default(),
             states: Vec::new(),
+            real_input_index: (0..M::VARIABLES.len() as u32)
+                .map(|vr| {
+                    real_inputs::<M>()
+                        .iter()
+                        .position(|&i| i == vr)
+                        .map_or(NOT_A_REAL_INPUT, |k| k as u32)
+                })
+                .collect(),
             real_inputs: real_inputs::<M>(),
             driven: Vec::new(),
             workspace: solver::Workspace::new::<M>(),
@@ -640,25 +653,22 @@ impl<M: Model> Instance<M> {
             } else {
                 self.data.model.set_real(vr, value);
                 self.data.model.on_set(vr);
-                self.hold_unless_driven(vr);
+                self.rate_from_this_point(vr);
             }
         }
         self.changed();
         Ok(status)
     }
 
-    /// A Real input given a value without derivatives at this communication point is held from
-    /// it: its rate (what `fmi2GetRealOutputDerivatives` uses) is zero, not the end slope of the
-    /// polynomial it followed over the last step.
+    /// A Real input given a value takes, as its rate (what `fmi2GetRealOutputDerivatives` uses),
+    /// the order-1 derivative set at this communication point: zero when none was set (the next
+    /// step holds the value), not the end slope of the polynomial it followed over the last step.
     #[inline]
-    fn hold_unless_driven(&mut self, vr: u32) {
-        if self.vars[vr as usize].causality != Causality::Input {
-            return;
-        }
-        if let Some(k) = self.real_inputs.iter().position(|&i| i == vr) {
-            if self.data.input_derivatives[k] == [0.0; 3] {
-                self.data.input_rates[k] = 0.0;
-            }
+    fn rate_from_this_point(&mut self, vr: u32) {
+        // `vr` is one of the model's (checked by the caller); the solver tolerance is not.
+        let k = self.real_input_index[vr as usize];
+        if k != NOT_A_REAL_INPUT {
+            self.data.input_rates[k as usize] = self.data.input_derivatives[k as usize][0];
         }
     }
 
