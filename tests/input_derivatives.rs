@@ -188,15 +188,17 @@ fn output_derivatives_are_the_jacobian_times_the_state_and_input_rates() {
             f.last_message()
         );
     }
-    assert_eq!(
-        unsafe { x::set_real_input_derivatives::<Cyl>(f.c, &force, 1, &1, &slope) },
-        fmi2Error
-    );
-    assert!(
-        f.last_message().contains("not a Real input"),
-        "{}",
-        f.last_message()
-    );
+    for not_an_input in [force, vr::<Cyl>("solver.relativeTolerance")] {
+        assert_eq!(
+            unsafe { x::set_real_input_derivatives::<Cyl>(f.c, &not_an_input, 1, &1, &slope) },
+            fmi2Error
+        );
+        assert!(
+            f.last_message().contains("not a Real input"),
+            "{}",
+            f.last_message()
+        );
+    }
 }
 
 #[test]

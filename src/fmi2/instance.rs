@@ -259,6 +259,12 @@ impl<M: Model> Instance<M> {
         logging_on: bool,
     ) -> Self {
         let vars = variables::<M>();
+        let real_inputs = real_inputs::<M>();
+        // Over every variable the FMU declares, the solver tolerance included.
+        let mut real_input_index = vec![NOT_A_REAL_INPUT; vars.len()];
+        for (k, &vr) in real_inputs.iter().enumerate() {
+            real_input_index[vr as usize] = k as u32;
+        }
         Self {
             head: Head {
                 tag: Tag::of::<M>(INSTANCE_MAGIC),
@@ -274,15 +280,8 @@ impl<M: Model> Instance<M> {
             outputs_valid: false,
             totals: SolverTotals::default(),
             states: Vec::new(),
-            real_input_index: (0..M::VARIABLES.len() as u32)
-                .map(|vr| {
-                    real_inputs::<M>()
-                        .iter()
-                        .position(|&i| i == vr)
-                        .map_or(NOT_A_REAL_INPUT, |k| k as u32)
-                })
-                .collect(),
-            real_inputs: real_inputs::<M>(),
+            real_input_index,
+            real_inputs,
             driven: Vec::new(),
             workspace: solver::Workspace::new::<M>(),
         }
@@ -665,7 +664,7 @@ impl<M: Model> Instance<M> {
     /// step holds the value), not the end slope of the polynomial it followed over the last step.
     #[inline]
     fn rate_from_this_point(&mut self, vr: u32) {
-        // `vr` is one of the model's (checked by the caller); the solver tolerance is not.
+        // `vr` is one of the FMU's (checked by the caller).
         let k = self.real_input_index[vr as usize];
         if k != NOT_A_REAL_INPUT {
             self.data.input_rates[k as usize] = self.data.input_derivatives[k as usize][0];
@@ -1038,7 +1037,10 @@ impl<M: Model> Instance<M> {
         values: &[f64],
     ) -> Outcome {
         const F: &str = "fmi2SetRealInputDerivatives";
-        let input_index = |vr: u32| self.real_inputs.iter().position(|&i| i == vr);
+        let input_index = |vr: u32| {
+            let k = self.real_input_index[vr as usize];
+            (k != NOT_A_REAL_INPUT).then_some(k as usize)
+        };
         // All checked before any is applied (a refused call changes nothing).
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
             let v = self.expect_kind(F, vr, VariableType::Real)?;
