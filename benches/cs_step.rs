@@ -82,7 +82,7 @@ fn step_with<M: Model>(
     first: f64,
     ws: &mut solver::Workspace,
 ) -> solver::StepReport {
-    let rtol = instance_tolerance(method, DEFAULT_TOLERANCE);
+    let rtol = instance_tolerance::<M>(method, DEFAULT_TOLERANCE);
     let interval = solver::Interval::new(t, t + H, rtol).first_step(first);
     solver::integrate_in(method, model, interval, ws).unwrap()
 }
@@ -122,7 +122,7 @@ fn work_driven<M: Model>(
 ) -> Work {
     model.initialize(0.0).unwrap();
     let mut ws = solver::Workspace::new::<M>();
-    let rtol = instance_tolerance(method, DEFAULT_TOLERANCE);
+    let rtol = instance_tolerance::<M>(method, DEFAULT_TOLERANCE);
     let (mut t, mut first, mut sum) = (0.0, 0.0, [0usize; 4]);
     for _ in 0..1000 {
         inputs(&mut model, t);
@@ -515,7 +515,7 @@ fn diffsol_kept<M: Model>(
     start.initialize(0.0).unwrap();
     let mut x0 = vec![0.0; n];
     start.get_states(&mut x0);
-    let rtol = instance_tolerance(Method::Esdirk34, DEFAULT_TOLERANCE);
+    let rtol = instance_tolerance::<M>(Method::Esdirk34, DEFAULT_TOLERANCE);
     let atol: Vec<f64> = M::STATE_VRS
         .iter()
         .map(|&vr| rtol * M::VARIABLES[vr as usize].nominal_or_one())

@@ -27,6 +27,8 @@ struct Riccati {
         description = "the state"
     )]
     x: f64,
+    /// Multiplies the default error magnitude (0 stands for 1, the default).
+    magnitude_scale: f64,
 }
 
 impl Model for Riccati {
@@ -49,10 +51,22 @@ impl Model for Riccati {
         jac.set(0, 1, 1.0);
         true
     }
+    fn error_magnitude(&self, _state: usize, nominal: f64, before: f64, after: f64) -> f64 {
+        let scale = if self.magnitude_scale == 0.0 {
+            1.0
+        } else {
+            self.magnitude_scale
+        };
+        scale * exosim::model::relative_error_magnitude(nominal, before, after)
+    }
 }
 
 fn model(x0: f64, u: f64) -> Riccati {
-    Riccati { u, x: x0 }
+    Riccati {
+        u,
+        x: x0,
+        magnitude_scale: 0.0,
+    }
 }
 
 /// The closed-form solution `x(t) = x0 / (1 - x0 t)` with u = 0, x0 < 0.
@@ -99,6 +113,45 @@ fn the_fast_path_follows_the_closed_form_solution() {
             r.f_evals,
             per_step.0 * r.steps + per_step.1 * r.rejected,
             "{method:?}: {r:?}"
+        );
+    }
+}
+
+/// The steps follow the model's `error_magnitude`: a magnitude 1e-4 times the default is the
+/// same as a local tolerance 1e-4 times tighter, to the last bit where the products round
+/// alike, and it shrinks the error as that tolerance does.
+#[test]
+fn the_error_control_measures_each_state_against_the_models_magnitude() {
+    for method in METHODS {
+        let run = |scale: f64, rtol: f64| {
+            let mut m = Riccati {
+                magnitude_scale: scale,
+                ..model(-2.0, 0.0)
+            };
+            let r = integrate_with(method, &mut m, Interval::new(0.0, 1.0, rtol)).unwrap();
+            (relative_error(m.x, closed_form(-2.0, 1.0)), r)
+        };
+        let (loose, r_loose) = run(0.0, 1e-6);
+        let (tight, r_tight) = run(1e-4, 1e-6);
+        let (tighter_tolerance, r_tol) = run(0.0, 1e-10);
+        println!(
+            "{method:?}: default {loose:.1e} ({} steps), magnitude 1e-4 {tight:.1e} ({} steps), \
+             rtol 1e-10 {tighter_tolerance:.1e} ({} steps)",
+            r_loose.steps, r_tight.steps, r_tol.steps
+        );
+        assert!(r_tight.steps > 2 * r_loose.steps, "{r_loose:?} {r_tight:?}");
+        assert!(
+            tight < 1e-2 * loose,
+            "{method:?}: {tight:e} against {loose:e}"
+        );
+        // The same steps as at the tolerance 1e-4 times tighter, within a step.
+        assert!(
+            r_tight.steps.abs_diff(r_tol.steps) <= 1,
+            "{r_tight:?} {r_tol:?}"
+        );
+        assert!(
+            relative_error(tight, tighter_tolerance) < 0.5,
+            "{tight:e} {tighter_tolerance:e}"
         );
     }
 }

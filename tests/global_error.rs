@@ -2,10 +2,8 @@
 //! every state at every communication point stays within `tol` times the state's range (over
 //! the run) of a tight reference, for the PID analytic cases of physics.md, the cylinder's
 //! valve-driven motion of `benches/cs_step.rs` (and the pneumatic motor's, see its test), at
-//! H = 1e-4, 1e-3, 1e-2 s and tol = 1e-6, 1e-9, each motion over a whole period; except the
-//! cylinder with input slopes over the second half of its period, which ends outside the bound
-//! and is held to its measured excess instead (see
-//! `cylinder_with_input_slopes_over_the_second_half_period`).
+//! H = 1e-4, 1e-3, 1e-2 s and tol = 1e-6, 1e-9, each motion over a whole period, held and
+//! (the cylinder) with input slopes.
 //! The steps run exactly as `fmi2DoStep` runs them: the model's method at
 //! `instance_tolerance(method, tol)`, the workspace and the proposed step kept between steps, each
 //! step from t to t + h (`the_measured_loop_is_the_fmus_own_stepping` checks this loop's states
@@ -177,7 +175,7 @@ fn check_within<M: Model>(
                 Ok("ros4") => Method::Ros4,
                 _ => M::INTEGRATOR,
             };
-            let rtol = instance_tolerance(method, tol);
+            let rtol = instance_tolerance::<M>(method, tol);
             let mut ws = Workspace::new::<M>();
             let mut steps = 0;
             let got = run(model.clone(), h, t_end, &inputs, |m, t0, t1, first, d| {
@@ -304,13 +302,19 @@ fn pneumatic_motor_valves_modulating() {
 /// The same motion with the inputs given as (value, slope) at each communication point, as a
 /// master with `fmi2SetRealInputDerivatives` gives them: the fast path then integrates with the
 /// stages' `h d_i df/dt` term (df/du du/dt), which this checks against the reference driven the
-/// same way, over the first half of the motion's period (the valve with the rod).
+/// same way, over the whole period. In its second half chamber B is drawn down to 3 kPa above
+/// the vapour pressure (5 kPa absolute) and then refills, its pressure rising 8 MPa in 2 ms at
+/// t = 0.81 s: with the error of a pressure measured against `nominal + |p|` (the default
+/// magnitude) RODAS4 ended up to 1.7 x the tolerance off there at 1e-6 and 4-17 x at 1e-9,
+/// because the refill carries a relative error of the absolute pressure forward grown about
+/// 2e4 times; the cylinder's `error_magnitude` (the oil volume error, `dp/beta(p)`) is what
+/// keeps it within the bound (docs/benchmark-history.md, "After bf92ffe").
 #[test]
 fn cylinder_valve_driven_motion_with_input_slopes() {
     check_within(
         "Cylinder motion, input slopes",
         Cyl::default(),
-        0.5,
+        1.0,
         slopes_of_the_motion,
         &[(1e-6, 1.0), (1e-9, 1.0)],
     );
@@ -321,24 +325,6 @@ fn slopes_of_the_motion(m: &mut Cyl, t: f64) -> Vec<InputPolynomial> {
     let (values, rates) = (motion(t), motion_rates(t));
     [m.u, m.x, m.v] = values;
     ramps(&[Cyl::VR_U, Cyl::VR_X, Cyl::VR_V], &values, &rates)
-}
-
-/// The known exception, over the whole period: where the valve works against the rod, chamber B
-/// is drawn down to 3 kPa above the vapour pressure (5 kPa absolute) and then refills, its
-/// pressure rising 8 MPa in 2 ms at t = 0.81 s, and the error in the time of that rise leaves
-/// RODAS4 up to 1.7 x the tolerance off at 1e-6 (H = 1e-3 s) and 4-17 x at 1e-9; diffsol's BDF
-/// 3-23 x and ESDIRK34 39-48 x at 1e-9, at their own local tolerances (docs/benchmark-history.md,
-/// "After 7e1fbcc"). Held to those measured excesses with some room (2.5 x at 1e-6, 25 x at
-/// 1e-9), so that it cannot get worse unseen; the held inputs pass over the whole period.
-#[test]
-fn cylinder_with_input_slopes_over_the_second_half_period() {
-    check_within(
-        "Cylinder motion, input slopes, whole period",
-        Cyl::default(),
-        1.0,
-        slopes_of_the_motion,
-        &[(1e-6, 2.5), (1e-9, 25.0)],
-    );
 }
 
 /// The loop the checks above measure is the FMU's own stepping: the model stepped through the
@@ -404,7 +390,7 @@ fn same_states_through_the_abi<M: Model, const N: usize>(
         }
         rates(t).map_or_else(Vec::new, |r| ramps(&vrs, &v, &r))
     };
-    let rtol = instance_tolerance(M::INTEGRATOR, tol);
+    let rtol = instance_tolerance::<M>(M::INTEGRATOR, tol);
     let mut ws = Workspace::new::<M>();
     let expected = run(model, h, t_end, &inputs, |m, t0, t1, first, d| {
         let interval = Interval::new(t0, t1, rtol).first_step(first).driven(d);

@@ -1495,3 +1495,57 @@ fn a_parameter_set_after_initialize_with_on_set_refreshes_the_factors() {
     fresh.derivatives(0.0, &mut b);
     assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "{a:?} vs {b:?}");
 }
+
+/// The integrator measures a chamber pressure's error as the oil volume error it stands for:
+/// the default magnitude `nominal + |p|` scaled by `beta(p)/beta_L` at the lower of the step's
+/// two pressures (the spool's states keep the default). Checked against the mixture's own
+/// modulus (exactly) and, for what it means, near vacuum and at 100 bar.
+#[test]
+fn pressure_errors_are_measured_as_oil_volume_errors() {
+    let mut m = Cyl::default();
+    m.initialize(0.0).unwrap();
+    let nominal = |i: usize| Cyl::VARIABLES[Cyl::STATE_VRS[i] as usize].nominal_or_one();
+    let default = |i: usize, a: f64, b: f64| nominal(i) + a.abs().max(b.abs());
+    let beta = |p: f64| {
+        bulk_modulus(
+            p + m.p_atm,
+            m.beta_l,
+            m.air_fraction,
+            m.polytropic_index,
+            m.p_atm,
+        )
+        .0
+    };
+    for state in [0, 1] {
+        for (lo, hi) in [
+            (-96e3, -95e3),
+            (-50e3, 2e5),
+            (0.0, 1e6),
+            (5e6, 1e7),
+            (2e7, 1e7),
+        ] {
+            let got = m.error_magnitude(state, nominal(state), lo, hi);
+            let expected = default(state, lo, hi) * beta(f64::min(lo, hi)) / m.beta_l;
+            rel(
+                got,
+                expected,
+                1e-15,
+                &format!("state {state} over [{lo}, {hi}] Pa"),
+            );
+        }
+    }
+    // 5 kPa absolute (3 kPa above the vapour pressure, as chamber B reaches in the bench's
+    // motion): thousands of times tighter than the default; at 100 bar within 1 % of it.
+    let p_vacuum = 5e3 - m.p_atm;
+    let ratio = m.error_magnitude(1, nominal(1), p_vacuum, p_vacuum) / default(1, p_vacuum, 0.0);
+    assert!(ratio < 1e-3, "near vacuum: {ratio:e} of the default");
+    let ratio = m.error_magnitude(0, nominal(0), 1e7, 1e7) / default(0, 1e7, 1e7);
+    rel(ratio, 1.0, 0.01, "at 100 bar");
+    for state in [2, 3] {
+        assert_eq!(
+            m.error_magnitude(state, nominal(state), -0.3, 0.2),
+            default(state, -0.3, 0.2),
+            "spool state {state}"
+        );
+    }
+}

@@ -825,7 +825,7 @@ impl<M: Model> Instance<M> {
             }
         }
         let interval =
-            solver::Interval::new(t, end, super::instance_tolerance(M::INTEGRATOR, rtol))
+            solver::Interval::new(t, end, super::instance_tolerance::<M>(M::INTEGRATOR, rtol))
                 .first_step(self.data.next_first_step)
                 .driven(&driven);
         let result = solver::integrate_in(

@@ -6,7 +6,7 @@ pub mod abi;
 pub mod export;
 mod instance;
 
-use crate::model::solver::Method;
+use crate::model::solver::{self, Method};
 use crate::model::{Causality, Initial, Model, Variability, Variable, VariableType};
 
 /// Log categories every exosim FMU declares, in `<LogCategories>` order.
@@ -57,12 +57,13 @@ pub const TOLERANCE_NAME: &str = "solver.relativeTolerance";
 /// Default relative tolerance of the internal integrator.
 pub const DEFAULT_TOLERANCE: f64 = 1e-6;
 
-/// Local relative tolerance of the integrator `method` for a requested FMU tolerance: the
-/// requested one bounds the global error of the states at the communication points, and each
-/// method's local error control needs its own margin for that ([`Method::tolerance_factor`],
+/// Local relative tolerance of the integrator `method` for a requested FMU tolerance of model
+/// `M`: the requested one bounds the global error of the states at the communication points,
+/// and each method's local error control needs its own margin for that
+/// ([`solver::local_tolerance_factor`]: the model's own or [`Method::tolerance_factor`],
 /// measured by `tests/global_error.rs`).
-pub fn instance_tolerance(method: Method, requested: f64) -> f64 {
-    requested * method.tolerance_factor()
+pub fn instance_tolerance<M: Model>(method: Method, requested: f64) -> f64 {
+    requested * solver::local_tolerance_factor::<M>(method)
 }
 
 /// Every variable of the FMU of model `M`: the model's own, then (for models with continuous

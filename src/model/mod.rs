@@ -358,6 +358,12 @@ pub trait Model:
     /// by measurement: `cargo bench --bench cs_step`).
     const INTEGRATOR: solver::Method = solver::Method::Rodas4;
 
+    /// The local relative tolerance of [`Self::INTEGRATOR`] per unit of the FMU's tolerance when
+    /// this model's own global-error measurement sets it (`tests/global_error.rs`, with the
+    /// model's [`Self::error_magnitude`]); `None` takes the method's
+    /// [`solver::Method::tolerance_factor`]. See [`solver::local_tolerance_factor`].
+    const TOLERANCE_FACTOR: Option<f64> = None;
+
     /// Checks parameters that depend on each other (single-variable ranges are checked from the
     /// declaration already). The error text names the parameter, its value and what is allowed.
     fn validate(&self) -> Result<(), String> {
@@ -425,6 +431,27 @@ pub trait Model:
         self.derivatives(time, dx);
         self.state_jacobian(time, jac)
     }
+
+    /// The magnitude \[the state's unit\] that the fast path's error control measures state
+    /// `state`'s error against, over a step from `before` to `after`: the step is accepted when
+    /// the RMS over the states of `error_i / (rtol * magnitude_i)` is at most 1. By default
+    /// `nominal + max(|before|, |after|)` (`nominal`: the state's declared nominal value), a
+    /// relative error with the absolute tolerance `rtol * nominal`, the rule the diffsol path
+    /// follows too. A model overrides it for a state whose relative accuracy is what its
+    /// solution needs, e.g. a gauge pressure whose growth near vacuum carries a relative error
+    /// of its absolute value forward (HydraulicCylinder). Called once per state and internal
+    /// step, on the model as the step's last stage left it (parameters unchanged).
+    #[inline(always)]
+    fn error_magnitude(&self, state: usize, nominal: f64, before: f64, after: f64) -> f64 {
+        let _ = state;
+        relative_error_magnitude(nominal, before, after)
+    }
+}
+
+/// The default of [`Model::error_magnitude`]: `nominal + max(|before|, |after|)`.
+#[inline(always)]
+pub fn relative_error_magnitude(nominal: f64, before: f64, after: f64) -> f64 {
+    nominal + before.abs().max(after.abs())
 }
 
 /// Indices of the Real inputs and Real outputs of a model (the columns and rows of [`Jacobian`]).

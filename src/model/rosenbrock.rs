@@ -325,8 +325,8 @@ fn run<M: Model, const N: usize>(
             range: M::VARIABLES[p.vr as usize].bounds(),
         });
     }
-    let atol =
-        Vector::<N>::from_fn(|i, _| rtol * M::VARIABLES[M::STATE_VRS[i] as usize].nominal_or_one());
+    let nominal =
+        Vector::<N>::from_fn(|i, _| M::VARIABLES[M::STATE_VRS[i] as usize].nominal_or_one());
     let mut x = Vector::<N>::zeros();
     model.get_states(x.as_mut_slice());
     let x_start = x;
@@ -337,9 +337,9 @@ fn run<M: Model, const N: usize>(
         f_evals: 0,
     };
     let result = if ros4 {
-        steps::<M, N, true>(&mut sys, &mut x, t1, rtol, &atol, first_step, ws)
+        steps::<M, N, true>(&mut sys, &mut x, t1, rtol, &nominal, first_step, ws)
     } else {
-        steps::<M, N, false>(&mut sys, &mut x, t1, rtol, &atol, first_step, ws)
+        steps::<M, N, false>(&mut sys, &mut x, t1, rtol, &nominal, first_step, ws)
     };
     let (model, f_evals) = (sys.model, sys.f_evals);
     let outcome = match result {
@@ -369,7 +369,7 @@ fn steps<M: Model, const N: usize, const ROS4: bool>(
     x: &mut Vector<N>,
     t1: f64,
     rtol: f64,
-    atol: &Vector<N>,
+    nominal: &Vector<N>,
     first_step: f64,
     ws: &mut Workspace,
 ) -> Result<StepReport, String> {
@@ -436,9 +436,9 @@ fn steps<M: Model, const N: usize, const ROS4: bool>(
             h = t1 - t;
         }
         let attempt = if ROS4 {
-            attempt_ros4(sys, t, x, h, &f0, &jac, &dfdt, rtol, atol)
+            attempt_ros4(sys, t, x, h, &f0, &jac, &dfdt, rtol, nominal)
         } else {
-            attempt(sys, t, x, h, &f0, &jac, &dfdt, rtol, atol)
+            attempt(sys, t, x, h, &f0, &jac, &dfdt, rtol, nominal)
         };
         report.lu_factorizations += 1;
         not_finite = attempt.is_none();
@@ -526,7 +526,7 @@ fn attempt<M: Model, const N: usize>(
     jac: &SMatrix<f64, N, N>,
     dfdt: &Vector<N>,
     rtol: f64,
-    atol: &Vector<N>,
+    nominal: &Vector<N>,
 ) -> Option<(Vector<N>, f64)> {
     let stages = StageSolver::new(iteration_matrix_lu(jac, h, GAMMA)?);
     let solve = |b: Vector<N>| stages.solve(b);
@@ -545,7 +545,7 @@ fn attempt<M: Model, const N: usize>(
     let f = sys.derivatives(t + h, &x6);
     let k6 = solve(f + (k1 * C61 + k2 * C62 + k3 * C63 + k4 * C64 + k5 * C65) * inv_h);
     let x_new = x6 + k6;
-    outcome(x, &x_new, &k6, rtol, atol)
+    outcome(sys.model, x, &x_new, &k6, rtol, nominal)
 }
 
 /// One ROS4 step: as [`attempt`], the fourth stage's derivatives those of the third.
@@ -560,7 +560,7 @@ fn attempt_ros4<M: Model, const N: usize>(
     jac: &SMatrix<f64, N, N>,
     dfdt: &Vector<N>,
     rtol: f64,
-    atol: &Vector<N>,
+    nominal: &Vector<N>,
 ) -> Option<(Vector<N>, f64)> {
     let stages = StageSolver::new(iteration_matrix_lu(jac, h, R_GAMMA)?);
     let solve = |b: Vector<N>| stages.solve(b);
@@ -573,7 +573,7 @@ fn attempt_ros4<M: Model, const N: usize>(
     let k4 = solve(f + (k1 * R_C41 + k2 * R_C42 + k3 * R_C43) * inv_h + dfdt * (h * R_D4));
     let x_new = x + k1 * R_M1 + k2 * R_M2 + k3 * R_M3 + k4 * R_M4;
     let error = k1 * R_E1 + k2 * R_E2 + k3 * R_E3 + k4 * R_E4;
-    outcome(x, &x_new, &error, rtol, atol)
+    outcome(sys.model, x, &x_new, &error, rtol, nominal)
 }
 
 /// The LU factors of the iteration matrix `W = I/(h gamma) - J`, or `None` when it is singular.
@@ -592,18 +592,19 @@ fn iteration_matrix_lu<const N: usize>(
 }
 
 /// The new states and the RMS norm of the error estimate `error` over
-/// `atol_i + rtol max(|x_i|, |x_new_i|)`, or `None` when either is not finite.
+/// `rtol * magnitude_i` ([`Model::error_magnitude`]), or `None` when either is not finite.
 #[inline(always)]
-fn outcome<const N: usize>(
+fn outcome<M: Model, const N: usize>(
+    model: &M,
     x: &Vector<N>,
     x_new: &Vector<N>,
     error: &Vector<N>,
     rtol: f64,
-    atol: &Vector<N>,
+    nominal: &Vector<N>,
 ) -> Option<(Vector<N>, f64)> {
     let mut sum = 0.0;
     for i in 0..N {
-        let scale = atol[i] + rtol * x[i].abs().max(x_new[i].abs());
+        let scale = rtol * model.error_magnitude(i, nominal[i], x[i], x_new[i]);
         sum += (error[i] / scale).powi(2);
     }
     let err = (sum / N as f64).sqrt();

@@ -120,6 +120,16 @@ impl Method {
     }
 }
 
+/// The local relative tolerance per unit of the FMU's tolerance for model `M` stepped by
+/// `method`: the model's own [`Model::TOLERANCE_FACTOR`] for its [`Model::INTEGRATOR`] when it
+/// declares one, else the method's [`Method::tolerance_factor`].
+pub fn local_tolerance_factor<M: Model>(method: Method) -> f64 {
+    match M::TOLERANCE_FACTOR {
+        Some(factor) if method == M::INTEGRATOR => factor,
+        _ => method.tolerance_factor(),
+    }
+}
+
 /// See [`Method::tolerance_factor`].
 const RODAS4_TOLERANCE_FACTOR: f64 = 0.05;
 /// See [`Method::tolerance_factor`].
@@ -287,7 +297,7 @@ pub fn integrate_in<M: Model>(
             return result;
         }
         let fallback = Method::Esdirk34;
-        let rtol = rtol * fallback.tolerance_factor() / method.tolerance_factor();
+        let rtol = rtol * fallback.tolerance_factor() / local_tolerance_factor::<M>(method);
         return integrate_diffsol(fallback, model, &Interval { rtol, ..interval });
     }
     integrate_diffsol(method, model, &interval)

@@ -18,7 +18,10 @@
 
 #![warn(missing_docs)]
 
-use exosim::model::{Causality, Jacobian, Model, ModelInfo, ModelInterface as _, VariableType};
+use exosim::model::{
+    relative_error_magnitude, Causality, Jacobian, Model, ModelInfo, ModelInterface as _,
+    VariableType,
+};
 use exosim::ModelInterface;
 use serde::{Deserialize, Serialize};
 
@@ -1078,6 +1081,13 @@ impl Model for HydraulicCylinder {
         default_experiment: (0.0, 1.0, 1e-3),
     };
 
+    // RODAS4 at 0.3 x the FMU's tolerance, measured with the pressures' volume-error magnitudes
+    // (`error_magnitude`): every state within 0.26 x the tolerance of the reference over the
+    // bench's motion, held or with input slopes, at H = 1e-4, 1e-3, 1e-2 s and 1e-6, 1e-9
+    // (tests/global_error.rs); 3.54 internal steps per 1 ms step of the held-input bench
+    // against 4.75 at the method's 0.05 with the default magnitudes.
+    const TOLERANCE_FACTOR: Option<f64> = Some(0.3);
+
     fn validate(&self) -> Result<(), String> {
         if self.d_rod >= self.d_bore {
             return Err(format!(
@@ -1155,6 +1165,25 @@ impl Model for HydraulicCylinder {
         dx.copy_from_slice(&e.der);
         jac.set_rows(0, &e.d_der);
         true
+    }
+
+    /// A chamber pressure's error is measured as the oil volume error it stands for,
+    /// `dV/V = dp/beta(p)`: the default magnitude `nominal + |p|` scaled by `beta(p)/beta_L`
+    /// (at the lower of the step's two pressures). Above a few MPa that is about the default;
+    /// at atmospheric pressure 80 times tighter and at 5 kPa absolute 3e4 times (0.5 % air),
+    /// because there the entrained air makes `beta` grow faster than the pressure: a refilling
+    /// chamber carries its volume error forward unchanged but its pressure error grown with
+    /// `beta`, by about 2e4 from 5 kPa to 1.3 MPa absolute in the bench's motion
+    /// (`tests/global_error.rs`, `cylinder_valve_driven_motion_with_input_slopes`).
+    #[inline(always)]
+    fn error_magnitude(&self, state: usize, nominal: f64, before: f64, after: f64) -> f64 {
+        let default = relative_error_magnitude(nominal, before, after);
+        if state == PA || state == PB {
+            let air = self.current_parameter_factors().air;
+            default * (self.beta_of(&air, before.min(after)).0 / self.beta_l)
+        } else {
+            default
+        }
     }
 
     fn jacobian(&self, _time: f64, jac: &mut Jacobian) -> bool {
