@@ -12,10 +12,10 @@
 //! The reference is RODAS4 at local tolerance 1e-14. That it has converged is checked against
 //! itself at 1e-13 (within 5 % of the smallest error a check allows), that it is not RODAS4
 //! agreeing with itself against diffsol's BDF at 1e-14 (an independent multistep method): within
-//! 2e-9 of the range (measured worst 8.3e-10, the cylinder with input slopes at H = 1e-2 s; the
-//! PID and the motor within 2.3e-11, the motor over its whole period within 1.8e-11). BDF
-//! converges onto the reference as its tolerance tightens (the cylinder at
-//! H = 1e-2 s with slopes: 3.2e-8 at 1e-12, 4.6e-9 at 1e-13, 8.3e-10 at 1e-14, no plateau), so
+//! 2e-9 of the range (measured worst 3.3e-10, the cylinder with input slopes at H = 1e-2 s; the
+//! PID and the motor within 1.8e-11). BDF converges onto the reference as its tolerance tightens
+//! (the cylinder at H = 1e-2 s with slopes, before the cylinder's own error magnitudes: 3.2e-8 at
+//! 1e-12, 4.6e-9 at 1e-13, 8.3e-10 at 1e-14, no plateau), so
 //! the disagreement left is BDF's own error, and the 1e-9 checks below compare against a
 //! reference that two methods agree on to better than 1e-9. Run with `-- --nocapture` to see the
 //! measured error-to-tolerance ratios behind `Method::tolerance_factor`
@@ -43,14 +43,14 @@ const REFERENCE_RTOL: f64 = 1e-14;
 /// Local relative tolerance of the independent check of the reference (diffsol's BDF).
 const INDEPENDENT_RTOL: f64 = 1e-14;
 /// How far (fraction of each state's range) the reference may be from the independent check:
-/// measured worst 8.3e-10 (the cylinder with input slopes at H = 1e-2 s), allowed 2e-9 for
-/// another platform's libm.
+/// measured worst 3.3e-10 (the cylinder with input slopes at H = 1e-2 s; 8.3e-10 before the
+/// cylinder's own error magnitudes), allowed 2e-9 for another platform's libm.
 const REFERENCE_AGREEMENT: f64 = 2e-9;
 /// How far the reference may move when its local tolerance is 10 times looser, as a fraction of
 /// the smallest error a check allows (5e-11 for the checks within 1e-9): it has converged far
 /// below what the FMU's path is held to (measured worst 1.7e-11, the held-input cylinder over its
-/// motion's whole period at H = 1e-3 s; with input slopes over the whole period 5.4e-11 at
-/// H = 1e-4 s and 1.3e-10 at 1e-3 s, against that case's allowed 2.5e-8).
+/// motion's whole period at H = 1e-3 s; with input slopes 3.3e-12, where it was 1.3e-10 before
+/// the cylinder's own error magnitudes).
 const REFERENCE_CONVERGED: f64 = 0.05;
 
 /// States at every communication point up to `t_end`, with `inputs` applied before each step
@@ -269,7 +269,9 @@ fn cylinder_valve_driven_motion() {
 /// of the power and whose harmonic drive is stiff, at the same bound as the others, over one
 /// whole period of its motion (2 s: the valves at 1 Hz, the shaft at 0.5 Hz). RODAS4 (its
 /// integrator) measured worst 0.26 x the tolerance (H = 1e-2 s, 1e-9), with second-order valves
-/// and hysteresis 0.57 x (H = 1e-2 s, 1e-9); over the first quarter period, 0.43 x and 0.75 x.
+/// and hysteresis 0.48 x (H = 1e-4 s, 1e-9; 0.57 x at H = 1e-2 s before the error norm's scale
+/// was computed as `rtol * (nominal + |x|)` instead of `rtol * nominal + rtol * |x|`, now 0.32 x
+/// there: so much do the last bits move it); over the first quarter period, 0.43 x and 0.75 x.
 /// Diffsol's ESDIRK34, its integrator before, ended 1.04 x off at 1e-6 and 4-6 x at 1e-9 over
 /// that quarter (`GLOBAL_ERROR_METHOD=esdirk34 GLOBAL_ERROR_REPORT_ONLY=1`).
 #[test]

@@ -41,8 +41,8 @@
 //! slopes within 1 %; every global error of `tests/global_error.rs` as it then was (half the
 //! cylinder's period, a quarter of the motor's) within 0.75 x the tolerance (0.64 x with the
 //! smaller always). Errors are measured in the RMS norm of the estimate over
-//! `atol_i + rtol max(|x_i|, |x_new_i|)` with `atol_i = rtol * nominal_i`, the rule of the
-//! diffsol path.
+//! `rtol * magnitude_i`, the magnitude from [`super::Model::error_magnitude`]: by default
+//! `nominal_i + max(|x_i|, |x_new_i|)`, the rule of the diffsol path.
 //!
 //! Inputs that follow polynomials (`fmi2SetRealInputDerivatives`) make the derivatives depend on
 //! time: the stages see the inputs at their own times, and `df/dt = df/du du/dt` comes from the

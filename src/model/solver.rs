@@ -91,15 +91,17 @@ impl Method {
     /// `rtol = tolerance * tolerance_factor()` every state at every communication point stays
     /// within `tolerance` times its range of a tight reference (`tests/global_error.rs`: PID
     /// analytic cases, the cylinder's valve-driven motion, the pneumatic motor with its valves
-    /// modulating, at H = 1e-4, 1e-3, 1e-2 s). RODAS4's global error there reaches 14 x its local
-    /// tolerance (measured worst: the cylinder with input slopes at H = 1e-2 s and 1e-6, 0.72 x
-    /// the tolerance, where the spool's slow mode gathers the error of about ten steps; the
-    /// pneumatic motor with second-order valves and hysteresis over its motion's whole period at
-    /// H = 1e-2 s and 1e-9, 0.57 x; the held-input cylinder over its whole period 0.46 x at
-    /// 1e-3 s and 1e-6), hence 0.05. Not covered: the cylinder with input slopes over the second
-    /// half of its period, where a chamber drawn down near vacuum refills within 2 ms (RODAS4 up
-    /// to 1.7 x the tolerance off at 1e-6 and 4-17 x at 1e-9, diffsol's BDF and ESDIRK34 3-48 x;
-    /// `cylinder_with_input_slopes_over_the_second_half_period`). Diffsol's schemes
+    /// modulating, at H = 1e-4, 1e-3, 1e-2 s), for a model that measures its errors by the
+    /// default [`super::Model::error_magnitude`]; a model with its own magnitudes may declare its
+    /// own factor ([`super::Model::TOLERANCE_FACTOR`], [`local_tolerance_factor`]: the
+    /// HydraulicCylinder, 0.3). RODAS4's global error there reaches 9.5 x its local tolerance
+    /// (measured worst: the pneumatic motor with second-order valves and hysteresis over its
+    /// motion's whole period at H = 1e-4 s and 1e-9, 0.48 x the tolerance; 0.57 x at H = 1e-2 s
+    /// before a change in the error norm's rounding), hence 0.05. With the
+    /// default magnitudes the cylinder with input slopes ended up to 1.7 x the tolerance off at
+    /// 1e-6 and 4-17 x at 1e-9 at 0.05, where a chamber drawn down near vacuum refills within
+    /// 2 ms (diffsol's BDF and ESDIRK34 3-48 x): the reason for its own magnitudes. Diffsol's
+    /// schemes
     /// end up to 25 times their local tolerance off on the PID's derivative kick and hundreds of
     /// times on the pneumatic motor, hence their blanket 1e-3 (with which ESDIRK34 still ends 4-6
     /// x the tolerance off on the motor at 1e-9: `GLOBAL_ERROR_METHOD=esdirk34
@@ -108,9 +110,10 @@ impl Method {
     /// not stiffly accurate, ends up to 55 x its local tolerance off at 0.005 (the cylinder with
     /// input slopes, H = 1e-3 s, 1e-9), all three models within 0.28 x the tolerance
     /// (`GLOBAL_ERROR_METHOD=ros4`, over the former windows: half the cylinder's period, a quarter
-    /// of the motor's); at 0.01 the motor at H = 1e-2 s and 1e-9 ends 0.97 x off
-    /// (97 x), too close to the bound, so 0.005 (the PID, the model on ROS4, then takes 1.06
-    /// internal steps per 1 ms step of the bench instead of 1.05, within 0.06 x the tolerance).
+    /// of the motor's, the cylinder with the default magnitudes); at 0.01 the motor at
+    /// H = 1e-2 s and 1e-9 ends 0.97 x off (97 x), too close to the bound, so 0.005 (the PID, the
+    /// model on ROS4, then takes 1.06 internal steps per 1 ms step of the bench instead of 1.05,
+    /// within 0.06 x the tolerance).
     pub fn tolerance_factor(self) -> f64 {
         match self {
             Method::Rodas4 => RODAS4_TOLERANCE_FACTOR,
