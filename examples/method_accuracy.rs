@@ -1,7 +1,8 @@
 //! Accuracy and cost of the fast path's RODAS4 and ROS4 and diffsol's stiff schemes inside 1 ms /
 //! 10 ms communication steps, on the
-//! two FMU models, at the same local tolerances (the global-error side is
-//! `tests/global_error.rs`).
+//! two FMU models, at the same local tolerances (the fast path's schemes measuring the cylinder's
+//! pressure errors with its own magnitudes, diffsol's with the default ones; the global-error side
+//! is `tests/global_error.rs`).
 //! Run: `cargo run --release --example method_accuracy`.
 //!
 //! HydraulicCylinder: valve and velocity steps on a 1e-2 s grid for 0.3 s; F at the grid points

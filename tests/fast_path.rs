@@ -156,6 +156,80 @@ fn the_error_control_measures_each_state_against_the_models_magnitude() {
     }
 }
 
+/// Two states, `der(a) = -a`, `der(b) = 0`, with one state's magnitude shrunk by `tight`: the
+/// magnitude reaches the state it is given for.
+#[derive(ModelInterface, Clone, Serialize, Deserialize)]
+struct DecayAndConstant {
+    #[var(
+        state,
+        unit = "1",
+        start = 1.0,
+        initial = "exact",
+        description = "decays"
+    )]
+    a: f64,
+    #[var(
+        state,
+        unit = "1",
+        start = 1.0,
+        initial = "exact",
+        description = "constant"
+    )]
+    b: f64,
+    /// The state whose magnitude is 1e-6 of the default (2: none).
+    tight: usize,
+}
+
+impl Model for DecayAndConstant {
+    const INFO: ModelInfo = ModelInfo {
+        name: "DecayAndConstant",
+        description: "test model: der(a) = -a, der(b) = 0",
+        equations: &["der(a) = -a", "der(b) = 0"],
+        default_experiment: (0.0, 1.0, 0.1),
+    };
+    fn derivatives(&self, _t: f64, dx: &mut [f64]) {
+        dx[0] = -self.a;
+        dx[1] = 0.0;
+    }
+    fn calculate(&mut self, _t: f64) {}
+    fn jacobian(&self, _t: f64, jac: &mut Jacobian) -> bool {
+        jac.set(0, 0, -1.0);
+        jac.set(0, 1, 0.0);
+        jac.set(1, 0, 0.0);
+        jac.set(1, 1, 0.0);
+        true
+    }
+    fn error_magnitude(&self, state: usize, nominal: f64, before: f64, after: f64) -> f64 {
+        let m = exosim::model::relative_error_magnitude(nominal, before, after);
+        if state == self.tight {
+            1e-6 * m
+        } else {
+            m
+        }
+    }
+}
+
+#[test]
+fn each_states_magnitude_reaches_that_state() {
+    for method in METHODS {
+        let steps = |tight: usize| {
+            let mut m = DecayAndConstant {
+                a: 1.0,
+                b: 1.0,
+                tight,
+            };
+            integrate_with(method, &mut m, Interval::new(0.0, 1.0, 1e-6))
+                .unwrap()
+                .steps
+        };
+        let (none, decaying, constant) = (steps(2), steps(0), steps(1));
+        println!("{method:?}: steps {none} (default), {decaying} (a tight), {constant} (b tight)");
+        // b has no error to measure, so its magnitude changes nothing; a's takes more steps.
+        assert_eq!(constant, none, "{method:?}");
+        assert!(decaying > 3 * none, "{method:?}: {decaying} against {none}");
+    }
+}
+
 #[test]
 fn a_rejected_stretched_last_step_is_not_retried_as_it_was() {
     // A first step of 0.9 of the interval is stretched to the whole interval (within 1.2). Over

@@ -2,8 +2,9 @@
 //! every state at every communication point stays within `tol` times the state's range (over
 //! the run) of a tight reference, for the PID analytic cases of physics.md, the cylinder's
 //! valve-driven motion of `benches/cs_step.rs` (and the pneumatic motor's, see its test), at
-//! H = 1e-4, 1e-3, 1e-2 s and tol = 1e-6, 1e-9, each motion over a whole period, held and
-//! (the cylinder) with input slopes.
+//! H = 1e-4, 1e-3, 1e-2 s and tol = 1e-6, 1e-9 (the issue's) and 1e-4 (a looser one users
+//! pick for parameter studies), each motion over a whole period, held and (the cylinder) with
+//! input slopes, the cylinder also over its first half period and without entrained air.
 //! The steps run exactly as `fmi2DoStep` runs them: the model's method at
 //! `instance_tolerance(method, tol)`, the workspace and the proposed step kept between steps, each
 //! step from t to t + h (`the_measured_loop_is_the_fmus_own_stepping` checks this loop's states
@@ -17,7 +18,8 @@
 //! (the cylinder at H = 1e-2 s with slopes, before the cylinder's own error magnitudes: 3.2e-8 at
 //! 1e-12, 4.6e-9 at 1e-13, 8.3e-10 at 1e-14, no plateau), so
 //! the disagreement left is BDF's own error, and the 1e-9 checks below compare against a
-//! reference that two methods agree on to better than 1e-9. Run with `-- --nocapture` to see the
+//! reference that two methods agree on to within 3.3e-10 of a range (measured; asserted within
+//! 2e-9). Run with `-- --nocapture` to see the
 //! measured error-to-tolerance ratios behind `Method::tolerance_factor`
 //! (`GLOBAL_ERROR_METHOD=esdirk34|bdf|rodas4|ros4` measures another method, `GLOBAL_ERROR_DETAIL=1`
 //! prints every state's error, `GLOBAL_ERROR_REPORT_ONLY=1` reports without failing).
@@ -116,7 +118,13 @@ fn check<M: Model>(name: &str, model: M, t_end: f64, inputs: impl Fn(&mut M, f64
         inputs(m, t);
         Vec::new()
     };
-    check_within(name, model, t_end, held, &[(1e-6, 1.0), (1e-9, 1.0)]);
+    check_within(
+        name,
+        model,
+        t_end,
+        held,
+        &[(1e-4, 1.0), (1e-6, 1.0), (1e-9, 1.0)],
+    );
 }
 
 /// The check with `(tolerance, allowed error as a multiple of it)` pairs.
@@ -265,6 +273,31 @@ fn cylinder_valve_driven_motion() {
     });
 }
 
+/// The cylinder's local tolerance factor (0.3 x the FMU's, `Model::TOLERANCE_FACTOR`) was
+/// measured with its pressures' volume-error magnitudes, which are what tighten the control near
+/// vacuum; without entrained air they are the default magnitudes everywhere (`beta = beta_L`),
+/// so the same factor must hold there too, held and with input slopes, over the whole period
+/// and its first half (each window's ranges its own).
+#[test]
+fn cylinder_without_entrained_air() {
+    let oil = Cyl {
+        air_fraction: 0.0,
+        ..Cyl::default()
+    };
+    for t_end in [0.5, 1.0] {
+        check("Cylinder motion, no air", oil.clone(), t_end, |m, t| {
+            [m.u, m.x, m.v] = motion(t);
+        });
+        check_within(
+            "Cylinder motion, no air, input slopes",
+            oil.clone(),
+            t_end,
+            slopes_of_the_motion,
+            &[(1e-4, 1.0), (1e-6, 1.0), (1e-9, 1.0)],
+        );
+    }
+}
+
 /// Beyond the cases: the pneumatic motor, whose efficiency blend switches with the sign
 /// of the power and whose harmonic drive is stiff, at the same bound as the others, over one
 /// whole period of its motion (2 s: the valves at 1 Hz, the shaft at 0.5 Hz). RODAS4 (its
@@ -285,7 +318,7 @@ fn pneumatic_motor_valves_modulating() {
         Pm::default(),
         2.0,
         inputs,
-        &[(1e-6, 1.0), (1e-9, 1.0)],
+        &[(1e-4, 1.0), (1e-6, 1.0), (1e-9, 1.0)],
     );
     // The second-order valves with hysteresis (more states moving, a rounded switch).
     check_within(
@@ -297,7 +330,7 @@ fn pneumatic_motor_valves_modulating() {
         },
         2.0,
         inputs,
-        &[(1e-6, 1.0), (1e-9, 1.0)],
+        &[(1e-4, 1.0), (1e-6, 1.0), (1e-9, 1.0)],
     );
 }
 
@@ -311,15 +344,18 @@ fn pneumatic_motor_valves_modulating() {
 /// because the refill carries a relative error of the absolute pressure forward grown about
 /// 2e4 times; the cylinder's `error_magnitude` (the oil volume error, `dp/beta(p)`) is what
 /// keeps it within the bound (docs/benchmark-history.md, "After bf92ffe").
+/// Over the first half period too, whose smaller ranges make it the stricter check there.
 #[test]
 fn cylinder_valve_driven_motion_with_input_slopes() {
-    check_within(
-        "Cylinder motion, input slopes",
-        Cyl::default(),
-        1.0,
-        slopes_of_the_motion,
-        &[(1e-6, 1.0), (1e-9, 1.0)],
-    );
+    for t_end in [0.5, 1.0] {
+        check_within(
+            "Cylinder motion, input slopes",
+            Cyl::default(),
+            t_end,
+            slopes_of_the_motion,
+            &[(1e-4, 1.0), (1e-6, 1.0), (1e-9, 1.0)],
+        );
+    }
 }
 
 /// The cylinder's inputs as (value, slope) at each communication point.

@@ -1548,4 +1548,56 @@ fn pressure_errors_are_measured_as_oil_volume_errors() {
             "spool state {state}"
         );
     }
+    // The states the rule scales are the chamber pressures, in this order.
+    let names: Vec<&str> = Cyl::STATE_VRS
+        .iter()
+        .map(|&vr| Cyl::VARIABLES[vr as usize].name)
+        .collect();
+    assert_eq!(names[..2], ["p_A", "p_B"], "{names:?}");
+    // Below the vapour pressure the modulus stays at its value there, so does the magnitude.
+    let below = m.p_vapour - m.p_atm - 500.0;
+    let at_vapour = m.p_vapour - m.p_atm;
+    rel(
+        m.error_magnitude(1, nominal(1), below, below),
+        default(1, below, below) * beta(at_vapour) / m.beta_l,
+        1e-15,
+        "below the vapour pressure",
+    );
+    // Without air the oil is as stiff at every pressure: the default magnitude.
+    let mut oil = Cyl {
+        air_fraction: 0.0,
+        ..Cyl::default()
+    };
+    oil.initialize(0.0).unwrap();
+    assert_eq!(
+        oil.error_magnitude(1, nominal(1), p_vacuum, 2e5),
+        default(1, p_vacuum, 2e5),
+        "no air"
+    );
+    // A parameter set after initialize through the model's interface (as fmi2SetReal does)
+    // counts at once: half the liquid's modulus, about half the mixture's near vacuum.
+    let before = m.error_magnitude(1, nominal(1), p_vacuum, p_vacuum);
+    let (b_old, beta_l_old) = (beta(p_vacuum), m.beta_l);
+    let vr = Cyl::VARIABLES
+        .iter()
+        .find(|v| v.name == "beta_L")
+        .unwrap()
+        .value_reference;
+    assert!(m.set_real(vr, 0.8e9));
+    m.on_set(vr);
+    let after = m.error_magnitude(1, nominal(1), p_vacuum, p_vacuum);
+    let b_new = bulk_modulus(
+        p_vacuum + m.p_atm,
+        0.8e9,
+        m.air_fraction,
+        m.polytropic_index,
+        m.p_atm,
+    )
+    .0;
+    rel(
+        after / before,
+        (b_new / 0.8e9) / (b_old / beta_l_old),
+        1e-12,
+        "beta_L set after initialize",
+    );
 }

@@ -361,7 +361,9 @@ pub trait Model:
     /// The local relative tolerance of [`Self::INTEGRATOR`] per unit of the FMU's tolerance when
     /// this model's own global-error measurement sets it (`tests/global_error.rs`, with the
     /// model's [`Self::error_magnitude`]); `None` takes the method's
-    /// [`solver::Method::tolerance_factor`]. See [`solver::local_tolerance_factor`].
+    /// [`solver::Method::tolerance_factor`]. See [`solver::local_tolerance_factor`]. Must be in
+    /// (0, 1]; it applies to [`Self::INTEGRATOR`] only (another method, or the diffsol fallback of
+    /// a fast-path method, takes its own factor).
     const TOLERANCE_FACTOR: Option<f64> = None;
 
     /// Checks parameters that depend on each other (single-variable ranges are checked from the
@@ -436,11 +438,13 @@ pub trait Model:
     /// `state`'s error against, over a step from `before` to `after`: the step is accepted when
     /// the RMS over the states of `error_i / (rtol * magnitude_i)` is at most 1. By default
     /// `nominal + max(|before|, |after|)` (`nominal`: the state's declared nominal value), a
-    /// relative error with the absolute tolerance `rtol * nominal`, the rule the diffsol path
-    /// follows too. A model overrides it for a state whose relative accuracy is what its
-    /// solution needs, e.g. a gauge pressure whose growth near vacuum carries a relative error
-    /// of its absolute value forward (HydraulicCylinder). Called once per state and internal
-    /// step, on the model as the step's last stage left it (parameters unchanged).
+    /// relative error with the absolute tolerance `rtol * nominal`, the rule of the diffsol path
+    /// (which takes no override: its absolute tolerances are fixed per problem). A model
+    /// overrides it for a state whose error its solution carries forward grown, e.g. a chamber
+    /// pressure near vacuum (HydraulicCylinder). The result must be finite and > 0 for finite
+    /// states (0 makes every step's error infinite, and the step fails as if its stages were
+    /// not finite); it may depend on parameters but not on time. Called once per state and
+    /// internal step, on the model as the step's last stage left it (parameters unchanged).
     #[inline(always)]
     fn error_magnitude(&self, state: usize, nominal: f64, before: f64, after: f64) -> f64 {
         let _ = state;

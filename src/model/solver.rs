@@ -87,22 +87,20 @@ impl Method {
         }
     }
 
-    /// Local relative tolerance per unit of the requested global tolerance: with
+    /// Local relative tolerance per unit of the requested global tolerance, for a model that
+    /// measures its errors by the default [`super::Model::error_magnitude`]: with
     /// `rtol = tolerance * tolerance_factor()` every state at every communication point stays
-    /// within `tolerance` times its range of a tight reference (`tests/global_error.rs`: PID
-    /// analytic cases, the cylinder's valve-driven motion, the pneumatic motor with its valves
-    /// modulating, at H = 1e-4, 1e-3, 1e-2 s), for a model that measures its errors by the
-    /// default [`super::Model::error_magnitude`]; a model with its own magnitudes may declare its
-    /// own factor ([`super::Model::TOLERANCE_FACTOR`], [`local_tolerance_factor`]: the
-    /// HydraulicCylinder, 0.3). RODAS4's global error there reaches 9.5 x its local tolerance
-    /// (measured worst: the pneumatic motor with second-order valves and hysteresis over its
-    /// motion's whole period at H = 1e-4 s and 1e-9, 0.48 x the tolerance; 0.57 x at H = 1e-2 s
-    /// before a change in the error norm's rounding), hence 0.05. With the
-    /// default magnitudes the cylinder with input slopes ended up to 1.7 x the tolerance off at
-    /// 1e-6 and 4-17 x at 1e-9 at 0.05, where a chamber drawn down near vacuum refills within
-    /// 2 ms (diffsol's BDF and ESDIRK34 3-48 x): the reason for its own magnitudes. Diffsol's
-    /// schemes
-    /// end up to 25 times their local tolerance off on the PID's derivative kick and hundreds of
+    /// within `tolerance` times its range of a tight reference (`tests/global_error.rs`: the PID
+    /// analytic cases and the pneumatic motor with its valves modulating, at H = 1e-4, 1e-3,
+    /// 1e-2 s). RODAS4's global error there reaches 9.5 x its local tolerance (measured worst:
+    /// the motor with second-order valves and hysteresis over its motion's whole period at
+    /// H = 1e-4 s and 1e-9, 0.48 x the tolerance; 0.57 x at H = 1e-2 s before a change in the
+    /// error norm's rounding), hence 0.05. The HydraulicCylinder on the default magnitudes did
+    /// not stay within it at 0.05: held inputs within 0.46 x, but with input slopes, where a
+    /// chamber drawn down near vacuum refills within 2 ms, up to 1.7 x the tolerance off at
+    /// 1e-6 and 4-17 x at 1e-9 (diffsol's BDF and ESDIRK34 3-48 x); it measures its pressures'
+    /// errors its own way and declares its own factor ([`super::Model::TOLERANCE_FACTOR`],
+    /// [`local_tolerance_factor`]: 0.3). Diffsol's schemes end up to 25 times their local tolerance off on the PID's derivative kick and hundreds of
     /// times on the pneumatic motor, hence their blanket 1e-3 (with which ESDIRK34 still ends 4-6
     /// x the tolerance off on the motor at 1e-9: `GLOBAL_ERROR_METHOD=esdirk34
     /// GLOBAL_ERROR_REPORT_ONLY=1 cargo test --release --test global_error pneumatic`, over the
@@ -128,7 +126,14 @@ impl Method {
 /// declares one, else the method's [`Method::tolerance_factor`].
 pub fn local_tolerance_factor<M: Model>(method: Method) -> f64 {
     match M::TOLERANCE_FACTOR {
-        Some(factor) if method == M::INTEGRATOR => factor,
+        Some(factor) if method == M::INTEGRATOR => {
+            debug_assert!(
+                factor > 0.0 && factor <= 1.0,
+                "{}: TOLERANCE_FACTOR = {factor} is outside (0, 1]",
+                M::INFO.name
+            );
+            factor
+        }
         _ => method.tolerance_factor(),
     }
 }
@@ -281,7 +286,9 @@ pub fn set_driven_inputs<M: Model>(model: &mut M, inputs: &[InputPolynomial], si
 /// [`integrate_with`] with the caller's scratch (kept between calls, so that the fast path
 /// allocates nothing). A [`Method::Rodas4`] or [`Method::Ros4`] model that the fast path cannot
 /// take (too many states, no analytic Jacobian) runs [`Method::Esdirk34`] at `rtol` scaled by
-/// the ratio of their [`Method::tolerance_factor`]s.
+/// ESDIRK34's [`Method::tolerance_factor`] over [`local_tolerance_factor`] (so `rtol` is taken
+/// to be [`crate::fmi2::instance_tolerance`]'s), with the default error magnitudes (diffsol's
+/// absolute tolerances are fixed per problem: `rtol * nominal`).
 pub fn integrate_in<M: Model>(
     method: Method,
     model: &mut M,

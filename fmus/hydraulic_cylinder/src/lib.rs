@@ -1083,9 +1083,11 @@ impl Model for HydraulicCylinder {
 
     // RODAS4 at 0.3 x the FMU's tolerance, measured with the pressures' volume-error magnitudes
     // (`error_magnitude`): every state within 0.26 x the tolerance of the reference over the
-    // bench's motion, held or with input slopes, at H = 1e-4, 1e-3, 1e-2 s and 1e-6, 1e-9
-    // (tests/global_error.rs); 3.54 internal steps per 1 ms step of the held-input bench
-    // against 4.75 at the method's 0.05 with the default magnitudes.
+    // bench's motion, held or with input slopes, over its first half and its whole period, at
+    // H = 1e-4, 1e-3, 1e-2 s and 1e-6, 1e-9, and within 0.66 x without entrained air (where the
+    // magnitudes are the default ones; tests/global_error.rs); 3.54 internal steps per 1 ms
+    // step of the held-input bench against 4.75 at the method's 0.05 with the default
+    // magnitudes. At 0.2: 0.16 x and 0.47 x, 3.81 steps.
     const TOLERANCE_FACTOR: Option<f64> = Some(0.3);
 
     fn validate(&self) -> Result<(), String> {
@@ -1169,7 +1171,8 @@ impl Model for HydraulicCylinder {
 
     /// A chamber pressure's error is measured as the oil volume error it stands for,
     /// `dV/V = dp/beta(p)`: the default magnitude `nominal + |p|` scaled by `beta(p)/beta_L`
-    /// (at the lower of the step's two pressures). Above a few MPa that is about the default;
+    /// (at the lower of the step's two pressures; at most 1, which only a gas stiffer than the
+    /// liquid, `n p > beta_L`, would exceed). Above a few MPa that is about the default;
     /// at atmospheric pressure 80 times tighter and at 5 kPa absolute 3e4 times (0.5 % air),
     /// because there the entrained air makes `beta` grow faster than the pressure: a refilling
     /// chamber carries its volume error forward unchanged but its pressure error grown with
@@ -1180,7 +1183,7 @@ impl Model for HydraulicCylinder {
         let default = relative_error_magnitude(nominal, before, after);
         if state == PA || state == PB {
             let air = self.current_parameter_factors().air;
-            default * (self.beta_of(&air, before.min(after)).0 / self.beta_l)
+            default * (self.beta_of(&air, before.min(after)).0 / self.beta_l).min(1.0)
         } else {
             default
         }
