@@ -53,6 +53,7 @@ def test_cs_matches_me_cvode(packed, reference, h):
     f = force_at_grid(r)
     peak = np.max(np.abs(reference))
     err = np.max(np.abs(f - reference)) / peak
+    print(f"h = {h}: max |F_CS - F_ME| = {err:.2e} of the peak force {peak:.1f} N")
     assert err <= 1e-4, f"h = {h}: max |F_CS - F_ME| = {err:.2e} of the peak force {peak:.1f} N"
 
 
