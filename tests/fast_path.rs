@@ -156,18 +156,11 @@ fn the_error_control_measures_each_state_against_the_models_magnitude() {
     }
 }
 
-/// Two states, `der(a) = -a`, `der(b) = 0`, with one state's magnitude shrunk by `tight`: the
-/// magnitude reaches the state it is given for.
+/// Two states, `der(a) = 0`, `der(b) = -b`, with one state's magnitude shrunk by `tight`: the
+/// magnitude reaches the state it is given for (the decaying one second, so that an index
+/// stuck at 0 does not pass).
 #[derive(ModelInterface, Clone, Serialize, Deserialize)]
-struct DecayAndConstant {
-    #[var(
-        state,
-        unit = "1",
-        start = 1.0,
-        initial = "exact",
-        description = "decays"
-    )]
-    a: f64,
+struct ConstantAndDecay {
     #[var(
         state,
         unit = "1",
@@ -175,28 +168,36 @@ struct DecayAndConstant {
         initial = "exact",
         description = "constant"
     )]
+    a: f64,
+    #[var(
+        state,
+        unit = "1",
+        start = 1.0,
+        initial = "exact",
+        description = "decays"
+    )]
     b: f64,
     /// The state whose magnitude is 1e-6 of the default (2: none).
     tight: usize,
 }
 
-impl Model for DecayAndConstant {
+impl Model for ConstantAndDecay {
     const INFO: ModelInfo = ModelInfo {
-        name: "DecayAndConstant",
-        description: "test model: der(a) = -a, der(b) = 0",
-        equations: &["der(a) = -a", "der(b) = 0"],
+        name: "ConstantAndDecay",
+        description: "test model: der(a) = 0, der(b) = -b",
+        equations: &["der(a) = 0", "der(b) = -b"],
         default_experiment: (0.0, 1.0, 0.1),
     };
     fn derivatives(&self, _t: f64, dx: &mut [f64]) {
-        dx[0] = -self.a;
-        dx[1] = 0.0;
+        dx[0] = 0.0;
+        dx[1] = -self.b;
     }
     fn calculate(&mut self, _t: f64) {}
     fn jacobian(&self, _t: f64, jac: &mut Jacobian) -> bool {
-        jac.set(0, 0, -1.0);
+        jac.set(0, 0, 0.0);
         jac.set(0, 1, 0.0);
         jac.set(1, 0, 0.0);
-        jac.set(1, 1, 0.0);
+        jac.set(1, 1, -1.0);
         true
     }
     fn error_magnitude(&self, state: usize, nominal: f64, before: f64, after: f64) -> f64 {
@@ -213,7 +214,7 @@ impl Model for DecayAndConstant {
 fn each_states_magnitude_reaches_that_state() {
     for method in METHODS {
         let steps = |tight: usize| {
-            let mut m = DecayAndConstant {
+            let mut m = ConstantAndDecay {
                 a: 1.0,
                 b: 1.0,
                 tight,
@@ -222,9 +223,9 @@ fn each_states_magnitude_reaches_that_state() {
                 .unwrap()
                 .steps
         };
-        let (none, decaying, constant) = (steps(2), steps(0), steps(1));
-        println!("{method:?}: steps {none} (default), {decaying} (a tight), {constant} (b tight)");
-        // b has no error to measure, so its magnitude changes nothing; a's takes more steps.
+        let (none, constant, decaying) = (steps(2), steps(0), steps(1));
+        println!("{method:?}: steps {none} (default), {constant} (a tight), {decaying} (b tight)");
+        // a has no error to measure, so its magnitude changes nothing; b's takes more steps.
         assert_eq!(constant, none, "{method:?}");
         assert!(decaying > 3 * none, "{method:?}: {decaying} against {none}");
     }

@@ -13,12 +13,13 @@
 //! The reference is RODAS4 at local tolerance 1e-14. That it has converged is checked against
 //! itself at 1e-13 (within 5 % of the smallest error a check allows), that it is not RODAS4
 //! agreeing with itself against diffsol's BDF at 1e-14 (an independent multistep method): within
-//! 2e-9 of the range (measured worst 3.3e-10, the cylinder with input slopes at H = 1e-2 s; the
+//! 2e-9 of the range (measured worst 8.5e-10, the cylinder with input slopes over its first half
+//! period at H = 1e-2 s; the
 //! PID and the motor within 1.8e-11). BDF converges onto the reference as its tolerance tightens
 //! (the cylinder at H = 1e-2 s with slopes, before the cylinder's own error magnitudes: 3.2e-8 at
 //! 1e-12, 4.6e-9 at 1e-13, 8.3e-10 at 1e-14, no plateau), so
 //! the disagreement left is BDF's own error, and the 1e-9 checks below compare against a
-//! reference that two methods agree on to within 3.3e-10 of a range (measured; asserted within
+//! reference that two methods agree on to within 8.5e-10 of a range (measured; asserted within
 //! 2e-9). Run with `-- --nocapture` to see the
 //! measured error-to-tolerance ratios behind `Method::tolerance_factor`
 //! (`GLOBAL_ERROR_METHOD=esdirk34|bdf|rodas4|ros4` measures another method, `GLOBAL_ERROR_DETAIL=1`
@@ -45,8 +46,8 @@ const REFERENCE_RTOL: f64 = 1e-14;
 /// Local relative tolerance of the independent check of the reference (diffsol's BDF).
 const INDEPENDENT_RTOL: f64 = 1e-14;
 /// How far (fraction of each state's range) the reference may be from the independent check:
-/// measured worst 3.3e-10 (the cylinder with input slopes at H = 1e-2 s; 8.3e-10 before the
-/// cylinder's own error magnitudes), allowed 2e-9 for another platform's libm.
+/// measured worst 8.5e-10 (the cylinder with input slopes over its first half period at
+/// H = 1e-2 s; over the whole period 3.3e-10), allowed 2e-9 for another platform's libm.
 const REFERENCE_AGREEMENT: f64 = 2e-9;
 /// How far the reference may move when its local tolerance is 10 times looser, as a fraction of
 /// the smallest error a check allows (5e-11 for the checks within 1e-9): it has converged far
@@ -135,6 +136,7 @@ fn check_within<M: Model>(
     inputs: impl Fn(&mut M, f64) -> Vec<InputPolynomial>,
     tolerances: &[(f64, f64)],
 ) {
+    let name = &format!("{name} over [0, {t_end}] s");
     for h in STEPS {
         let reference = run(model.clone(), h, t_end, &inputs, |m, t0, t1, first, d| {
             let interval = Interval::new(t0, t1, REFERENCE_RTOL);
@@ -265,12 +267,15 @@ fn pid_bench_setpoint_sine() {
 
 /// Over one whole period of the motion (1 s): the valve with the rod's motion (0-0.5 s) and
 /// against it (0.5-1 s), where each chamber in turn is drawn down towards vacuum and its cavity
-/// collapses.
+/// collapses; and over the first half alone, whose smaller ranges make it the stricter check
+/// there.
 #[test]
 fn cylinder_valve_driven_motion() {
-    check("Cylinder motion", Cyl::default(), 1.0, |m, t| {
-        [m.u, m.x, m.v] = motion(t);
-    });
+    for t_end in [0.5, 1.0] {
+        check("Cylinder motion", Cyl::default(), t_end, |m, t| {
+            [m.u, m.x, m.v] = motion(t);
+        });
+    }
 }
 
 /// The cylinder's local tolerance factor (0.3 x the FMU's, `Model::TOLERANCE_FACTOR`) was

@@ -1575,7 +1575,8 @@ fn pressure_errors_are_measured_as_oil_volume_errors() {
         "no air"
     );
     // A parameter set after initialize through the model's interface (as fmi2SetReal does)
-    // counts at once: half the liquid's modulus, about half the mixture's near vacuum.
+    // counts at once: half the liquid's modulus leaves the mixture's near vacuum about as it
+    // was (the air sets it there), so the magnitude about doubles.
     let before = m.error_magnitude(1, nominal(1), p_vacuum, p_vacuum);
     let (b_old, beta_l_old) = (beta(p_vacuum), m.beta_l);
     let vr = Cyl::VARIABLES
@@ -1599,5 +1600,30 @@ fn pressure_errors_are_measured_as_oil_volume_errors() {
         (b_new / 0.8e9) / (b_old / beta_l_old),
         1e-12,
         "beta_L set after initialize",
+    );
+    assert!(after > 1.9 * before, "{after} against {before}");
+    // A liquid modulus of 10 MPa (its range starts at 1 MPa) with 50 % air: at 50 bar the air,
+    // n p = 5 MPa, is as stiff as the liquid, and the mixture's modulus exceeds beta_L above
+    // about 90 bar, where the ratio is capped at 1 (the default magnitude).
+    let mut soft = Cyl {
+        beta_l: 1e7,
+        air_fraction: 0.5,
+        ..Cyl::default()
+    };
+    soft.initialize(0.0).unwrap();
+    let p_high = 2e7;
+    let soft_beta = bulk_modulus(
+        p_high + soft.p_atm,
+        soft.beta_l,
+        soft.air_fraction,
+        soft.polytropic_index,
+        soft.p_atm,
+    )
+    .0;
+    assert!(soft_beta > soft.beta_l, "{soft_beta}");
+    assert_eq!(
+        soft.error_magnitude(0, nominal(0), p_high, p_high),
+        default(0, p_high, p_high),
+        "capped at the default"
     );
 }

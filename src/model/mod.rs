@@ -359,11 +359,11 @@ pub trait Model:
     const INTEGRATOR: solver::Method = solver::Method::Rodas4;
 
     /// The local relative tolerance of [`Self::INTEGRATOR`] per unit of the FMU's tolerance when
-    /// this model's own global-error measurement sets it (`tests/global_error.rs`, with the
-    /// model's [`Self::error_magnitude`]); `None` takes the method's
-    /// [`solver::Method::tolerance_factor`]. See [`solver::local_tolerance_factor`]. Must be in
-    /// (0, 1]; it applies to [`Self::INTEGRATOR`] only (another method, or the diffsol fallback of
-    /// a fast-path method, takes its own factor).
+    /// this model's own global-error measurement sets it (`tests/global_error.rs`, with the model's
+    /// [`Self::error_magnitude`]); `None` takes the method's [`solver::Method::tolerance_factor`].
+    /// See [`solver::local_tolerance_factor`]. Must be in (0, 1] (checked when the model is built);
+    /// it applies to [`Self::INTEGRATOR`] only (another method, or the diffsol fallback of a
+    /// fast-path method, takes its own factor).
     const TOLERANCE_FACTOR: Option<f64> = None;
 
     /// Checks parameters that depend on each other (single-variable ranges are checked from the

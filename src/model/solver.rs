@@ -91,27 +91,27 @@ impl Method {
     /// measures its errors by the default [`super::Model::error_magnitude`]: with
     /// `rtol = tolerance * tolerance_factor()` every state at every communication point stays
     /// within `tolerance` times its range of a tight reference (`tests/global_error.rs`: the PID
-    /// analytic cases and the pneumatic motor with its valves modulating, at H = 1e-4, 1e-3,
-    /// 1e-2 s). RODAS4's global error there reaches 9.5 x its local tolerance (measured worst:
-    /// the motor with second-order valves and hysteresis over its motion's whole period at
-    /// H = 1e-4 s and 1e-9, 0.48 x the tolerance; 0.57 x at H = 1e-2 s before a change in the
-    /// error norm's rounding), hence 0.05. The HydraulicCylinder on the default magnitudes did
-    /// not stay within it at 0.05: held inputs within 0.46 x, but with input slopes, where a
-    /// chamber drawn down near vacuum refills within 2 ms, up to 1.7 x the tolerance off at
-    /// 1e-6 and 4-17 x at 1e-9 (diffsol's BDF and ESDIRK34 3-48 x); it measures its pressures'
-    /// errors its own way and declares its own factor ([`super::Model::TOLERANCE_FACTOR`],
-    /// [`local_tolerance_factor`]: 0.3). Diffsol's schemes end up to 25 times their local tolerance off on the PID's derivative kick and hundreds of
-    /// times on the pneumatic motor, hence their blanket 1e-3 (with which ESDIRK34 still ends 4-6
-    /// x the tolerance off on the motor at 1e-9: `GLOBAL_ERROR_METHOD=esdirk34
-    /// GLOBAL_ERROR_REPORT_ONLY=1 cargo test --release --test global_error pneumatic`, over the
-    /// test's former quarter period of the motor). ROS4,
-    /// not stiffly accurate, ends up to 55 x its local tolerance off at 0.005 (the cylinder with
-    /// input slopes, H = 1e-3 s, 1e-9), all three models within 0.28 x the tolerance
-    /// (`GLOBAL_ERROR_METHOD=ros4`, over the former windows: half the cylinder's period, a quarter
-    /// of the motor's, the cylinder with the default magnitudes); at 0.01 the motor at
-    /// H = 1e-2 s and 1e-9 ends 0.97 x off (97 x), too close to the bound, so 0.005 (the PID, the
-    /// model on ROS4, then takes 1.06 internal steps per 1 ms step of the bench instead of 1.05,
-    /// within 0.06 x the tolerance).
+    /// analytic cases and the pneumatic motor with its valves modulating, at H = 1e-4, 1e-3, 1e-2
+    /// s). RODAS4's global error there reaches 9.5 x its local tolerance (measured worst: the motor
+    /// with second-order valves and hysteresis over its motion's whole period at H = 1e-4 s and
+    /// 1e-9, 0.48 x the tolerance; 0.57 x at H = 1e-2 s before a change in the error norm's
+    /// rounding), hence 0.05. The HydraulicCylinder on the default magnitudes did not stay within
+    /// it at 0.05: held inputs within 0.46 x, but with input slopes, where a chamber drawn down
+    /// near vacuum refills within 2 ms, up to 1.7 x the tolerance off at 1e-6 and 4-17 x at 1e-9
+    /// (diffsol's BDF and ESDIRK34 3-48 x); it measures its pressures' errors its own way and
+    /// declares its own factor ([`super::Model::TOLERANCE_FACTOR`], [`local_tolerance_factor`]:
+    /// 0.3). Diffsol's schemes end up to 25 times their local tolerance off on the PID's derivative
+    /// kick and hundreds of times on the pneumatic motor, hence their blanket 1e-3 (with which
+    /// ESDIRK34 still ends 4-6 x the tolerance off on the motor at 1e-9:
+    /// `GLOBAL_ERROR_METHOD=esdirk34 GLOBAL_ERROR_REPORT_ONLY=1 cargo test --release --test
+    /// global_error pneumatic`,
+    /// over the test's former quarter period of the motor). ROS4, not stiffly accurate, ends up to
+    /// 55 x its local tolerance off at 0.005 (the cylinder with input slopes, H = 1e-3 s, 1e-9),
+    /// all three models within 0.28 x the tolerance (`GLOBAL_ERROR_METHOD=ros4`, over the former
+    /// windows: half the cylinder's period, a quarter of the motor's, the cylinder with the default
+    /// magnitudes); at 0.01 the motor at H = 1e-2 s and 1e-9 ends 0.97 x off (97 x), too close to
+    /// the bound, so 0.005 (the PID, the model on ROS4, then takes 1.06 internal steps per 1 ms
+    /// step of the bench instead of 1.05, within 0.06 x the tolerance).
     pub fn tolerance_factor(self) -> f64 {
         match self {
             Method::Rodas4 => RODAS4_TOLERANCE_FACTOR,
@@ -127,11 +127,14 @@ impl Method {
 pub fn local_tolerance_factor<M: Model>(method: Method) -> f64 {
     match M::TOLERANCE_FACTOR {
         Some(factor) if method == M::INTEGRATOR => {
-            debug_assert!(
-                factor > 0.0 && factor <= 1.0,
-                "{}: TOLERANCE_FACTOR = {factor} is outside (0, 1]",
-                M::INFO.name
-            );
+            const {
+                if let Some(f) = M::TOLERANCE_FACTOR {
+                    assert!(
+                        f > 0.0 && f <= 1.0,
+                        "Model::TOLERANCE_FACTOR must be in (0, 1]"
+                    );
+                }
+            }
             factor
         }
         _ => method.tolerance_factor(),

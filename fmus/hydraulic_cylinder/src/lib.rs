@@ -1082,12 +1082,13 @@ impl Model for HydraulicCylinder {
     };
 
     // RODAS4 at 0.3 x the FMU's tolerance, measured with the pressures' volume-error magnitudes
-    // (`error_magnitude`): every state within 0.26 x the tolerance of the reference over the
+    // (`error_magnitude`): every state within 0.38 x the tolerance of the reference over the
     // bench's motion, held or with input slopes, over its first half and its whole period, at
-    // H = 1e-4, 1e-3, 1e-2 s and 1e-6, 1e-9, and within 0.66 x without entrained air (where the
-    // magnitudes are the default ones; tests/global_error.rs); 3.54 internal steps per 1 ms
-    // step of the held-input bench against 4.75 at the method's 0.05 with the default
-    // magnitudes. At 0.2: 0.16 x and 0.47 x, 3.81 steps.
+    // H = 1e-4, 1e-3, 1e-2 s and 1e-4, 1e-6, 1e-9, and within 0.78 x without entrained air
+    // (where the magnitudes are the default ones; 0.66 x at 1e-6 and 1e-9;
+    // tests/global_error.rs); 3.54 internal steps per 1 ms step of the held-input bench
+    // against 4.75 at the method's 0.05 with the default magnitudes. At 0.2 (1e-6 and 1e-9):
+    // the slopes' worst 0.16 x and without air 0.47 x, 3.81 steps.
     const TOLERANCE_FACTOR: Option<f64> = Some(0.3);
 
     fn validate(&self) -> Result<(), String> {
