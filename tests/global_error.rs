@@ -6,9 +6,10 @@
 //! pick for parameter studies), each motion over a whole period, held and (the cylinder) with
 //! input slopes, the cylinder also over its first half period and without entrained air.
 //! The steps run exactly as `fmi2DoStep` runs them: the model's method at
-//! `instance_tolerance(method, tol)`, the workspace and the proposed step kept between steps, each
-//! step from t to t + h (`the_measured_loop_is_the_fmus_own_stepping` checks this loop's states
-//! against the FMU's through the C ABI, to the last bit, for the cylinder and the PID).
+//! `instance_tolerance::<M>(method, tol)`, the workspace and the proposed step kept between
+//! steps, each step from t to t + h (`the_measured_loop_is_the_fmus_own_stepping` checks this
+//! loop's states against the FMU's through the C ABI, to the last bit, for the cylinder and the
+//! PID).
 //!
 //! The reference is RODAS4 at local tolerance 1e-14. That it has converged is checked against
 //! itself at 1e-13 (within 5 % of the smallest error a check allows), that it is not RODAS4
@@ -41,6 +42,8 @@ mod motions;
 use motions::{motion, motion_rates, pneumatic_motion, ramps, setpoint};
 
 const STEPS: [f64; 3] = [1e-4, 1e-3, 1e-2];
+/// The FMU tolerances checked, each with the error allowed as a multiple of it.
+const TOLERANCES: [(f64, f64); 3] = [(1e-4, 1.0), (1e-6, 1.0), (1e-9, 1.0)];
 /// Local relative tolerance of the RODAS4 reference.
 const REFERENCE_RTOL: f64 = 1e-14;
 /// Local relative tolerance of the independent check of the reference (diffsol's BDF).
@@ -119,13 +122,7 @@ fn check<M: Model>(name: &str, model: M, t_end: f64, inputs: impl Fn(&mut M, f64
         inputs(m, t);
         Vec::new()
     };
-    check_within(
-        name,
-        model,
-        t_end,
-        held,
-        &[(1e-4, 1.0), (1e-6, 1.0), (1e-9, 1.0)],
-    );
+    check_within(name, model, t_end, held, &TOLERANCES);
 }
 
 /// The check with `(tolerance, allowed error as a multiple of it)` pairs.
@@ -298,7 +295,7 @@ fn cylinder_without_entrained_air() {
             oil.clone(),
             t_end,
             slopes_of_the_motion,
-            &[(1e-4, 1.0), (1e-6, 1.0), (1e-9, 1.0)],
+            &TOLERANCES,
         );
     }
 }
@@ -318,13 +315,7 @@ fn pneumatic_motor_valves_modulating() {
         [m.u_a, m.u_b, m.theta_out, m.omega_out] = pneumatic_motion(t);
         Vec::new()
     };
-    check_within(
-        "PneumaticMotor",
-        Pm::default(),
-        2.0,
-        inputs,
-        &[(1e-4, 1.0), (1e-6, 1.0), (1e-9, 1.0)],
-    );
+    check_within("PneumaticMotor", Pm::default(), 2.0, inputs, &TOLERANCES);
     // The second-order valves with hysteresis (more states moving, a rounded switch).
     check_within(
         "PneumaticMotor, second-order valves with hysteresis",
@@ -335,7 +326,7 @@ fn pneumatic_motor_valves_modulating() {
         },
         2.0,
         inputs,
-        &[(1e-4, 1.0), (1e-6, 1.0), (1e-9, 1.0)],
+        &TOLERANCES,
     );
 }
 
@@ -358,7 +349,7 @@ fn cylinder_valve_driven_motion_with_input_slopes() {
             Cyl::default(),
             t_end,
             slopes_of_the_motion,
-            &[(1e-4, 1.0), (1e-6, 1.0), (1e-9, 1.0)],
+            &TOLERANCES,
         );
     }
 }

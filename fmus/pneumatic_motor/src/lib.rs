@@ -1218,7 +1218,7 @@ impl Model for PneumaticMotor {
     };
 
     // The default RODAS4: within the tolerance of a tight reference at 1e-6 and 1e-9
-    // (`tests/global_error.rs` over its motion's whole period, worst 0.26 x, 0.57 x with
+    // (`tests/global_error.rs` over its motion's whole period, worst 0.26 x, 0.48 x with
     // second-order valves and hysteresis), where diffsol's ESDIRK34 ended 4-6 x off at 1e-9 over
     // a quarter period; 4.37 internal steps per 1 ms step of the bench's motion against
     // ESDIRK34's 18.0 (`cargo bench --bench cs_step`).
