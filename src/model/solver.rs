@@ -109,8 +109,9 @@ impl Method {
     /// input slopes, H = 1e-3 s, 1e-9), all three models within 0.28 x the tolerance
     /// (`GLOBAL_ERROR_METHOD=ros4`, over the former windows: half the cylinder's period, a
     /// quarter of the motor's, the cylinder with the default magnitudes); at 0.01 the motor at
-    /// H = 1e-2 s and 1e-9 ends 0.97 x off (97 x), too close to the bound, so 0.005 (the PID, the model on ROS4, then takes 1.06 internal steps per 1 ms
-    /// step of the bench instead of 1.05, within 0.06 x the tolerance).
+    /// H = 1e-2 s and 1e-9 ends 0.97 x off (97 x), too close to the bound, so 0.005 (the PID,
+    /// the model on ROS4, then takes 1.06 internal steps per 1 ms step of the bench instead of
+    /// 1.05, within 0.06 x the tolerance).
     pub fn tolerance_factor(self) -> f64 {
         match self {
             Method::Rodas4 => RODAS4_TOLERANCE_FACTOR,
