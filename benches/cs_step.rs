@@ -27,11 +27,12 @@ use exosim::fmi2::export as x;
 use exosim::fmi2::{instance_tolerance, DEFAULT_TOLERANCE};
 use exosim::import::logger::LogSink;
 use exosim::model::solver::{self, Method};
-use exosim::model::{Jacobian, Model, ModelInterface};
+use exosim::model::{Jacobian, Model, ModelInfo, ModelInterface};
 use human_body::HumanBody as Body;
 use hydraulic_cylinder::HydraulicCylinder as Cyl;
 use pid_controller::PidController as Pid;
 use pneumatic_motor::PneumaticMotor as Pm;
+use serde::{Deserialize, Serialize};
 
 #[path = "../tests/common/cs_instance.rs"]
 mod cs_instance;
@@ -62,6 +63,98 @@ const LEG_REALS: [(u32, f64); 4] = [
     (Body::VR_KNEE_DAMPING, 5.0),
     (Body::VR_HIP_DAMPING, 5.0),
 ];
+
+/// The PidController's equations inside its limits at the bench's parameters (k = 2, Ti = 0.5 s,
+/// Td = 0.1 s, Nd = 10, wp = 1, wd = 0), written out in a few operations: the same states and
+/// steps as the PID's row, so that its row is the cost of the fast path's own machinery (ROS4's
+/// stages, LU, error control and step loop) on a 2-state model whose evaluations cost almost
+/// nothing.
+#[derive(exosim::ModelInterface, Clone, Serialize, Deserialize)]
+struct InlinePid {
+    #[var(causality = "input", start = 0.0, description = "setpoint")]
+    u_s: f64,
+    #[var(causality = "input", start = 0.0, description = "measurement")]
+    u_m: f64,
+    #[var(causality = "output", description = "controller output")]
+    y: f64,
+    #[var(
+        state,
+        unit = "1",
+        start = 0.0,
+        initial = "exact",
+        description = "integrator state"
+    )]
+    x_i: f64,
+    #[var(
+        state,
+        unit = "1",
+        start = 0.0,
+        initial = "exact",
+        description = "derivative filter state"
+    )]
+    x_d: f64,
+}
+
+impl Model for InlinePid {
+    const INFO: ModelInfo = ModelInfo {
+        name: "InlinePid",
+        description: "the PID's equations inside its limits at the bench's parameters",
+        equations: &[
+            "der(x_i) = (u_s - u_m)/Ti",
+            "der(x_d) = (-u_m - x_d)/T_f",
+            "y = k*(u_s - u_m + x_i + (Td/T_f)*(-u_m - x_d))",
+        ],
+        default_experiment: (0.0, 1.0, 1e-3),
+    };
+    const INTEGRATOR: Method = Pid::INTEGRATOR;
+    fn derivatives(&self, _t: f64, dx: &mut [f64]) {
+        dx[0] = (self.u_s - self.u_m) * 2.0;
+        dx[1] = (-self.u_m - self.x_d) * 100.0;
+    }
+    fn calculate(&mut self, _t: f64) {
+        self.y = 2.0 * (self.u_s - self.u_m + self.x_i + 10.0 * (-self.u_m - self.x_d));
+    }
+    fn jacobian(&self, _t: f64, jac: &mut Jacobian) -> bool {
+        jac.set_row(0, &[0.0, 0.0, 2.0, -2.0]);
+        jac.set_row(1, &[0.0, -100.0, 0.0, -100.0]);
+        jac.set_row(2, &[2.0, -20.0, 2.0, -22.0]);
+        true
+    }
+    fn state_jacobian(&self, _t: f64, jac: &mut Jacobian) -> bool {
+        jac.set_row(0, &[0.0, 0.0, 2.0, -2.0]);
+        jac.set_row(1, &[0.0, -100.0, 0.0, -100.0]);
+        true
+    }
+}
+
+/// Checks that [`InlinePid`] follows the PidController `pid` (initialized here) over 1 s of the
+/// bench's inputs: the same internal steps and states to 1e-12, so that the two rows do the same
+/// integration work.
+fn check_inline_pid(pid: &Pid) {
+    let (mut a, mut b) = (pid.clone(), InlinePid::default());
+    a.initialize(0.0).unwrap();
+    let (mut wa, mut wb) = (
+        solver::Workspace::new::<Pid>(),
+        solver::Workspace::new::<InlinePid>(),
+    );
+    let (mut t, mut first_a, mut first_b) = (0.0, 0.0, 0.0);
+    for _ in 0..1000 {
+        (a.u_s, a.u_m, b.u_s, b.u_m) = (setpoint(t), 0.1, setpoint(t), 0.1);
+        let (ra, rb) = (
+            step_model(&mut a, t, first_a, &mut wa),
+            step_model(&mut b, t, first_b, &mut wb),
+        );
+        assert_eq!(ra.steps, rb.steps, "internal steps at t = {t}");
+        (first_a, first_b) = (ra.last_step, rb.last_step);
+        t += H;
+    }
+    for (ours, theirs) in [(b.x_i, a.x_i), (b.x_d, a.x_d)] {
+        assert!(
+            (ours - theirs).abs() <= 1e-12 * theirs.abs().max(1.0),
+            "InlinePid {ours} against the PID's {theirs}"
+        );
+    }
+}
 
 /// One communication step of the model itself, with the adapter's method and tolerance.
 fn step_model<M: Model>(
@@ -236,6 +329,16 @@ fn bench(c: &mut Criterion) {
         Pid::INTEGRATOR,
         work(Pid::INTEGRATOR, pid.clone(), pid_inputs)
     );
+    let inline_inputs = |m: &mut InlinePid, t: f64| {
+        m.u_s = setpoint(t);
+        m.u_m = 0.1;
+    };
+    check_inline_pid(&pid);
+    println!(
+        "The PID's equations inline ({:?}): {}",
+        InlinePid::INTEGRATOR,
+        work(InlinePid::INTEGRATOR, InlinePid::default(), inline_inputs)
+    );
     println!(
         "HydraulicCylinder ({:?}): {}",
         Cyl::INTEGRATOR,
@@ -312,6 +415,24 @@ fn bench(c: &mut Criterion) {
             t += H;
             model.calculate(t);
             black_box(model.y)
+        })
+    });
+
+    // The same steps on the PID's equations written inline: the fast path's own cost.
+    let mut inline = InlinePid {
+        u_m: 0.1,
+        ..InlinePid::default()
+    };
+    let (mut t, mut first, mut k) = (0.0, 0.0, 0);
+    let mut ws = solver::Workspace::new::<InlinePid>();
+    group.bench_function("pid_inline_equations_direct", |b| {
+        b.iter(|| {
+            inline.u_s = setpoints[next_row(&mut k)][0];
+            inline.u_m = 0.1;
+            first = step_model(&mut inline, t, first, &mut ws).last_step;
+            t += H;
+            inline.calculate(t);
+            black_box(inline.y)
         })
     });
 
