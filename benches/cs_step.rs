@@ -1,7 +1,8 @@
 //! Cost of one co-simulation step (H = 1 ms, inputs changed every step):
 //! - PidController through the FMI 2.0 C ABI (fmi2SetReal + fmi2DoStep + fmi2GetReal, called by
 //!   function pointer as a host calls them) next to the same work on the Rust model directly: the
-//!   ratio is the adapter's overhead;
+//!   ratio is the adapter's overhead; and the same steps on the PID's equations written inline
+//!   ([`InlinePid`]), the cost of the fast path's scheme itself;
 //! - HydraulicCylinder through the C ABI during a valve-driven motion, next to the PID;
 //! - both again with the inputs' slopes handed over before each step
 //!   (`fmi2SetRealInputDerivatives`, order 1, as the master does for an FMU that can interpolate
