@@ -32,7 +32,8 @@
 //! Gustafsson's predictive controller (K. Gustafsson, "Control-theoretic techniques for stepsize
 //! selection in implicit Runge-Kutta methods", ACM TOMS 20, 1994; Hairer and Wanner section
 //! IV.8), which extrapolates the error's trend over the last two accepted steps; `err^(1/4)` is
-//! taken as two square roots. Hairer's codes take the smaller of the two proposals; here the
+//! taken as two square roots, and not at all where the standard proposal's clamp is certain to
+//! bind (`standard_proposal`). Hairer's codes take the smaller of the two proposals; here the
 //! predictive one is taken alone, so the steps grow as fast as the transient that held inputs
 //! start at every communication point dies out, except when the earlier of the two accepted
 //! errors it extrapolates from was below the floor of 1e-2 (the floored error would overstate the
@@ -457,9 +458,8 @@ fn steps<M: Model, const N: usize, const ROS4: bool>(
             h *= MAX_SHRINK;
             continue;
         };
-        let quarter = err.sqrt().sqrt();
         let proposal = |factor: f64| h / factor.clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK);
-        let mut h_new = proposal(quarter / SAFETY);
+        let mut h_new = standard_proposal(h, err);
         if err <= 1.0 {
             if report.steps > 0 {
                 // Gustafsson's predictive controller: the error's trend over the last two
@@ -510,6 +510,35 @@ fn steps<M: Model, const N: usize, const ROS4: bool>(
             h = h_new;
         }
     }
+}
+
+/// Errors below which the standard proposal's factor `err^(1/4) / SAFETY` is certain to be
+/// clamped to `1 / MAX_GROWTH`, and above which to `1 / MAX_SHRINK` (1 % inside the exact bounds
+/// `(SAFETY / MAX_GROWTH)^4` and `(SAFETY / MAX_SHRINK)^4`, far more than the roots' rounding).
+const GROWTH_CLAMPED_BELOW: f64 = 0.99 * fourth_power(SAFETY / MAX_GROWTH);
+const SHRINK_CLAMPED_ABOVE: f64 = 1.01 * fourth_power(SAFETY / MAX_SHRINK);
+
+const fn fourth_power(x: f64) -> f64 {
+    x * x * x * x
+}
+
+/// The standard step-size proposal after a step of size `h` with error `err`:
+/// `h / clamp(err^(1/4) / SAFETY, 1 / MAX_GROWTH, 1 / MAX_SHRINK)`. Where the clamp is certain to
+/// bind, it is taken without the root, the same value without a chain of three square roots
+/// (`err` is itself one) and two divisions on the way to the step's end: on the PID, whose errors
+/// are tiny because the communication step sets its steps (median 3e-11 over the bench's motion),
+/// about 94 % of the steps. The ablation that skipped the proposal altogether made the step of
+/// the PID's equations written inline (`pid_inline_equations_direct`) about 15 % faster.
+#[inline(always)]
+fn standard_proposal(h: f64, err: f64) -> f64 {
+    let factor = if err < GROWTH_CLAMPED_BELOW {
+        1.0 / MAX_GROWTH
+    } else if err > SHRINK_CLAMPED_ABOVE {
+        1.0 / MAX_SHRINK
+    } else {
+        (err.sqrt().sqrt() / SAFETY).clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK)
+    };
+    h / factor
 }
 
 /// One RODAS4 step of size `h` from `(t, x)`: the new states and the error's norm, or `None`
@@ -779,6 +808,35 @@ mod tests {
         assert!(SmallLu::new(&singular).is_none());
         let not_finite = SMatrix::<f64, 2, 2>::new(f64::NAN, 0.0, 0.0, 1.0);
         assert!(SmallLu::new(&not_finite).is_none());
+    }
+
+    /// The standard proposal with its shortcuts gives exactly what the full formula gives, over
+    /// errors from 1e-20 to 1e8 and around both clamps' exact bounds.
+    #[test]
+    fn standard_proposal_is_the_clamped_formula_exactly() {
+        let full = |h: f64, err: f64| {
+            h / (err.sqrt().sqrt() / SAFETY).clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK)
+        };
+        let mut errors: Vec<f64> = (-200..=80).map(|k| 10f64.powf(k as f64 / 10.0)).collect();
+        for bound in [
+            fourth_power(SAFETY / MAX_GROWTH),
+            fourth_power(SAFETY / MAX_SHRINK),
+        ] {
+            for factor in [0.98, 0.99, 0.995, 1.0, 1.005, 1.01, 1.02] {
+                errors.push(bound * factor);
+            }
+        }
+        let mut clamped = [0, 0];
+        for err in errors {
+            for h in [1e-3, 3.7e-5, 0.1] {
+                let ours = standard_proposal(h, err);
+                assert_eq!(ours.to_bits(), full(h, err).to_bits(), "h {h}, err {err:e}");
+                clamped[0] += usize::from(ours == h * MAX_GROWTH);
+                clamped[1] += usize::from(ours == h * MAX_SHRINK);
+            }
+        }
+        // Both clamps were reached (the sweep is not all on one side).
+        assert!(clamped[0] > 0 && clamped[1] > 0, "{clamped:?}");
     }
 
     /// The stage solver on an iteration matrix shaped like the cylinder's (states p_A, p_B, x_v,
