@@ -128,9 +128,11 @@ impl Model for InlinePid {
     }
 }
 
-/// Checks that [`InlinePid`] follows the PidController `pid` (initialized here) over 1 s of the
-/// bench's inputs: the same internal steps and states to 1e-12, so that the two rows do the same
-/// integration work.
+/// Checks that [`InlinePid`] is the PidController `pid` (initialized here) over 1 s of the
+/// bench's inputs: at every communication point the same internal steps, states, output and
+/// Jacobian (rows der(x_i), der(x_d), y over columns x_i, x_d, u_s, u_m) to the last bit (both
+/// evaluate the same operations in the same order at these parameters), so that the two rows do
+/// the same integration work.
 fn check_inline_pid(pid: &Pid) {
     let (mut a, mut b) = (pid.clone(), InlinePid::default());
     a.initialize(0.0).unwrap();
@@ -138,6 +140,12 @@ fn check_inline_pid(pid: &Pid) {
         solver::Workspace::new::<Pid>(),
         solver::Workspace::new::<InlinePid>(),
     );
+    let (shape_a, shape_b) = (
+        solver::jacobian_shape::<Pid>(),
+        solver::jacobian_shape::<InlinePid>(),
+    );
+    let mut ja = Jacobian::zeros(shape_a.0, shape_a.1);
+    let mut jb = Jacobian::zeros(shape_b.0, shape_b.1);
     let (mut t, mut first_a, mut first_b) = (0.0, 0.0, 0.0);
     for _ in 0..1000 {
         (a.u_s, a.u_m, b.u_s, b.u_m) = (setpoint(t), 0.1, setpoint(t), 0.1);
@@ -145,15 +153,23 @@ fn check_inline_pid(pid: &Pid) {
             step_model(&mut a, t, first_a, &mut wa),
             step_model(&mut b, t, first_b, &mut wb),
         );
-        assert_eq!(ra.steps, rb.steps, "internal steps at t = {t}");
         (first_a, first_b) = (ra.last_step, rb.last_step);
         t += H;
-    }
-    for (ours, theirs) in [(b.x_i, a.x_i), (b.x_d, a.x_d)] {
-        assert!(
-            (ours - theirs).abs() <= 1e-12 * theirs.abs().max(1.0),
-            "InlinePid {ours} against the PID's {theirs}"
+        a.calculate(t);
+        b.calculate(t);
+        assert_eq!(ra.steps, rb.steps, "internal steps before t = {t}");
+        assert_eq!(
+            (b.x_i, b.x_d, b.y),
+            (a.x_i, a.x_d, a.y),
+            "x_i, x_d, y at t = {t}"
         );
+        assert!(a.jacobian(t, &mut ja) && b.jacobian(t, &mut jb));
+        for r in 0..3 {
+            for c in 0..4 {
+                let (ours, theirs) = (jb.data[r * jb.cols + c], ja.data[r * ja.cols + c]);
+                assert_eq!(ours, theirs, "Jacobian entry ({r}, {c}) at t = {t}");
+            }
+        }
     }
 }
 

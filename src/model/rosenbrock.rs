@@ -516,19 +516,20 @@ fn steps<M: Model, const N: usize, const ROS4: bool>(
 /// clamped to `1 / MAX_GROWTH`, and above which to `1 / MAX_SHRINK` (1 % inside the exact bounds
 /// `(SAFETY / MAX_GROWTH)^4` and `(SAFETY / MAX_SHRINK)^4`, far more than the roots' rounding).
 const GROWTH_CLAMPED_BELOW: f64 = 0.99 * fourth_power(SAFETY / MAX_GROWTH);
+/// See [`GROWTH_CLAMPED_BELOW`].
 const SHRINK_CLAMPED_ABOVE: f64 = 1.01 * fourth_power(SAFETY / MAX_SHRINK);
 
+/// `x^4`, in a constant.
 const fn fourth_power(x: f64) -> f64 {
     x * x * x * x
 }
 
 /// The standard step-size proposal after a step of size `h` with error `err`:
 /// `h / clamp(err^(1/4) / SAFETY, 1 / MAX_GROWTH, 1 / MAX_SHRINK)`. Where the clamp is certain to
-/// bind, it is taken without the root, the same value without a chain of three square roots
-/// (`err` is itself one) and two divisions on the way to the step's end: on the PID, whose errors
-/// are tiny because the communication step sets its steps (median 3e-11 over the bench's motion),
-/// about 94 % of the steps. The ablation that skipped the proposal altogether made the step of
-/// the PID's equations written inline (`pid_inline_equations_direct`) about 15 % faster.
+/// bind, it is taken without the root: the same value without two square roots and a division
+/// in series at the end of the step. That is most steps of a model whose steps the communication
+/// step sets rather than the accuracy, such as the PID, whose errors are tiny (README,
+/// Benchmarks).
 #[inline(always)]
 fn standard_proposal(h: f64, err: f64) -> f64 {
     let factor = if err < GROWTH_CLAMPED_BELOW {
@@ -826,17 +827,23 @@ mod tests {
                 errors.push(bound * factor);
             }
         }
-        let mut clamped = [0, 0];
+        // Errors that took each branch: the growth shortcut, the shrink shortcut, the root.
+        let mut branches = [0, 0, 0];
         for err in errors {
             for h in [1e-3, 3.7e-5, 0.1] {
                 let ours = standard_proposal(h, err);
                 assert_eq!(ours.to_bits(), full(h, err).to_bits(), "h {h}, err {err:e}");
-                clamped[0] += usize::from(ours == h * MAX_GROWTH);
-                clamped[1] += usize::from(ours == h * MAX_SHRINK);
             }
+            let branch = if err < GROWTH_CLAMPED_BELOW {
+                0
+            } else if err > SHRINK_CLAMPED_ABOVE {
+                2
+            } else {
+                1
+            };
+            branches[branch] += 1;
         }
-        // Both clamps were reached (the sweep is not all on one side).
-        assert!(clamped[0] > 0 && clamped[1] > 0, "{clamped:?}");
+        assert!(branches.iter().all(|&n| n > 10), "{branches:?}");
     }
 
     /// The stage solver on an iteration matrix shaped like the cylinder's (states p_A, p_B, x_v,
