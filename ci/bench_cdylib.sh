@@ -14,7 +14,9 @@ PY=target/venv/bin/python
 headers=$("$PY" -c 'import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), "c-code"))')
 cargo build --quiet --release -p pid_controller -p hydraulic_cylinder --features fmu
 host=target/cs_step_host
-gcc -std=c99 -D_POSIX_C_SOURCE=200809L -O2 -fno-builtin -Wall -Wextra -Werror -I"$headers" \
+# The host's own flags, shared with its test (tests/crosscheck/test_c_host.py).
+read -ra flags < tests/fmus/bench/cs_step_host.flags
+gcc -std=c99 "${flags[@]}" -Wall -Wextra -Werror -I"$headers" \
   tests/fmus/bench/cs_step_host.c -o "$host" -ldl -lm
 
 # The guid and the value references of the named variables, from modelDescription/<model>.xml.

@@ -145,10 +145,12 @@ def test_the_step_host_of_the_benchmark_computes_what_fmpy_does(packed, tmp_path
     of its 2000-row table), twice on fresh instances, end at the output fmpy's FMU2Slave gives
     with the same calls on the same binary, to the last bit. (fmpy's simulate_fmu hands the FMU
     the steps t_(n+1) - t_n and a tolerance, which moved the outputs by 4e-13 and 9e-13.)"""
-    # As ci/bench_cdylib.sh builds it; -fno-builtin keeps the table's sin and cos the C library's
-    # own calls (gcc would merge them into sincos, which may differ from sin by an ulp).
-    exe = build_host(HERE.parent / "fmus" / "bench" / "cs_step_host.c", tmp_path / "cs_step_host",
-                     "-D_POSIX_C_SOURCE=200809L", "-O2", "-fno-builtin")
+    # With the flags ci/bench_cdylib.sh builds it with (cs_step_host.flags); -fno-builtin keeps the
+    # table's sin and cos the C library's own calls (gcc would merge them into sincos, which may
+    # differ from sin by an ulp).
+    bench = HERE.parent / "fmus" / "bench"
+    flags = (bench / "cs_step_host.flags").read_text().split()
+    exe = build_host(bench / "cs_step_host.c", tmp_path / "cs_step_host", *flags)
     fmu = packed / f"{model}.fmu"
     unzipped = Path(fmpy.extract(str(fmu), unzipdir=str(tmp_path / "fmu")))
     vrs, guid = value_references(fmu)

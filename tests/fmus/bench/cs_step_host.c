@@ -7,9 +7,9 @@
  * Prints: cdylib <model>: <us> us per step (best of <reps> x <steps>), last output <y>
  * The best of the repetitions, each a fresh instance: criterion's rows report the median of
  * samples on one long-lived instance instead.
- * Build and run: bash ci/bench_cdylib.sh (gcc -O2 -fno-builtin, so that the table's sin and cos are
- * the C library's; it also builds the FMU binaries and passes the GUIDs and value references from
- * modelDescription/). */
+ * Build and run: bash ci/bench_cdylib.sh (gcc with cs_step_host.flags: -O2 -fno-builtin, so that
+ * the table's sin and cos are the C library's; it also builds the FMU binaries and passes the GUIDs
+ * and value references from modelDescription/). */
 #include <math.h>
 #include <string.h>
 
