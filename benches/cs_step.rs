@@ -115,17 +115,41 @@ impl Model for InlinePid {
     fn calculate(&mut self, _t: f64) {
         self.y = 2.0 * (self.u_s - self.u_m + self.x_i + 10.0 * (-self.u_m - self.x_d));
     }
-    fn jacobian(&self, _t: f64, jac: &mut Jacobian) -> bool {
-        jac.set_row(0, &[0.0, 0.0, 2.0, -2.0]);
-        jac.set_row(1, &[0.0, -100.0, 0.0, -100.0]);
+    fn jacobian(&self, t: f64, jac: &mut Jacobian) -> bool {
+        self.state_jacobian(t, jac);
         jac.set_row(2, &[2.0, -20.0, 2.0, -22.0]);
         true
     }
+    // The state rows alone, as the PID's own override gives them.
     fn state_jacobian(&self, _t: f64, jac: &mut Jacobian) -> bool {
         jac.set_row(0, &[0.0, 0.0, 2.0, -2.0]);
         jac.set_row(1, &[0.0, -100.0, 0.0, -100.0]);
         true
     }
+}
+
+/// Times one communication step of `model`, a PID (or [`InlinePid`]), on the Rust model: the
+/// setpoint from the bench's table handed over by `inputs(model, u_s)`, the output `output(model)`
+/// evaluated after the step.
+fn bench_pid_direct<M: Model>(
+    group: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>,
+    name: &str,
+    mut model: M,
+    inputs: impl Fn(&mut M, f64),
+    output: impl Fn(&M) -> f64,
+) {
+    let (mut t, mut first, mut k) = (0.0, 0.0, 0);
+    let mut ws = solver::Workspace::new::<M>();
+    let setpoints = input_table(|t| [setpoint(t)]);
+    group.bench_function(name, |b| {
+        b.iter(|| {
+            inputs(&mut model, setpoints[next_row(&mut k)][0]);
+            first = step_model(&mut model, t, first, &mut ws).last_step;
+            t += H;
+            model.calculate(t);
+            black_box(output(&model))
+        })
+    });
 }
 
 /// Checks that [`InlinePid`] is the PidController `pid` (initialized here) over 1 s of the
@@ -421,37 +445,25 @@ fn bench(c: &mut Criterion) {
     let pid_proto = pid.clone();
     let mut model = pid;
     model.initialize(0.0).unwrap();
-    let (mut t, mut first, mut k) = (0.0, 0.0, 0);
-    let mut ws = solver::Workspace::new::<Pid>();
-    let setpoints = input_table(|t| [setpoint(t)]);
-    group.bench_function("pid_rust_model_direct", |b| {
-        b.iter(|| {
-            model.u_s = setpoints[next_row(&mut k)][0];
-            model.u_m = 0.1;
-            first = step_model(&mut model, t, first, &mut ws).last_step;
-            t += H;
-            model.calculate(t);
-            black_box(model.y)
-        })
-    });
-
+    bench_pid_direct(
+        &mut group,
+        "pid_rust_model_direct",
+        model,
+        |m, u_s| {
+            (m.u_s, m.u_m) = (u_s, 0.1);
+        },
+        |m| m.y,
+    );
     // The same steps on the PID's equations written inline: the fast path's own cost.
-    let mut inline = InlinePid {
-        u_m: 0.1,
-        ..InlinePid::default()
-    };
-    let (mut t, mut first, mut k) = (0.0, 0.0, 0);
-    let mut ws = solver::Workspace::new::<InlinePid>();
-    group.bench_function("pid_inline_equations_direct", |b| {
-        b.iter(|| {
-            inline.u_s = setpoints[next_row(&mut k)][0];
-            inline.u_m = 0.1;
-            first = step_model(&mut inline, t, first, &mut ws).last_step;
-            t += H;
-            inline.calculate(t);
-            black_box(inline.y)
-        })
-    });
+    bench_pid_direct(
+        &mut group,
+        "pid_inline_equations_direct",
+        InlinePid::default(),
+        |m, u_s| {
+            (m.u_s, m.u_m) = (u_s, 0.1);
+        },
+        |m| m.y,
+    );
 
     let log = LogSink::new(false);
     bench_c_abi::<Pid, 2>(

@@ -458,7 +458,6 @@ fn steps<M: Model, const N: usize, const ROS4: bool>(
             h *= MAX_SHRINK;
             continue;
         };
-        let proposal = |factor: f64| h / factor.clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK);
         let mut h_new = standard_proposal(h, err);
         if err <= 1.0 {
             if report.steps > 0 {
@@ -467,8 +466,10 @@ fn steps<M: Model, const N: usize, const ROS4: bool>(
                 // allows (the standard proposal above assumes the error's factor constant).
                 // When the previous accepted error was below ERROR_FLOOR the trend is not known
                 // (the floored error would overstate the fall), so the smaller of the two.
-                let predictive =
-                    proposal((h_accepted / h) * (err * err / err_accepted).sqrt().sqrt() / SAFETY);
+                let predictive = proposal(
+                    h,
+                    (h_accepted / h) * (err * err / err_accepted).sqrt().sqrt() / SAFETY,
+                );
                 h_new = if err_accepted_floored {
                     h_new.min(predictive)
                 } else {
@@ -532,14 +533,20 @@ const fn fourth_power(x: f64) -> f64 {
 /// Benchmarks).
 #[inline(always)]
 fn standard_proposal(h: f64, err: f64) -> f64 {
-    let factor = if err < GROWTH_CLAMPED_BELOW {
-        1.0 / MAX_GROWTH
+    if err < GROWTH_CLAMPED_BELOW {
+        h / (1.0 / MAX_GROWTH)
     } else if err > SHRINK_CLAMPED_ABOVE {
-        1.0 / MAX_SHRINK
+        h / (1.0 / MAX_SHRINK)
     } else {
-        (err.sqrt().sqrt() / SAFETY).clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK)
-    };
-    h / factor
+        proposal(h, err.sqrt().sqrt() / SAFETY)
+    }
+}
+
+/// The step `h / factor` proposed after a step of size `h`, `factor` clamped to
+/// `[1 / MAX_GROWTH, 1 / MAX_SHRINK]`.
+#[inline(always)]
+fn proposal(h: f64, factor: f64) -> f64 {
+    h / factor.clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK)
 }
 
 /// One RODAS4 step of size `h` from `(t, x)`: the new states and the error's norm, or `None`
