@@ -828,13 +828,15 @@ impl<M: Model> Instance<M> {
             solver::Interval::new(t, end, super::instance_tolerance::<M>(M::INTEGRATOR, rtol))
                 .first_step(self.data.next_first_step)
                 .driven(&driven);
-        let result = solver::integrate_in(
+        let mut report = solver::StepReport::default();
+        let result = solver::integrate_into(
             M::INTEGRATOR,
             &mut self.data.model,
             interval,
             &mut self.workspace,
+            &mut report,
         );
-        let outcome = self.finish_step(t, end, h, result, &driven, &inputs);
+        let outcome = self.finish_step(t, end, h, result.map(|()| &report), &driven, &inputs);
         self.real_inputs = inputs;
         self.driven = driven;
         outcome
@@ -847,7 +849,7 @@ impl<M: Model> Instance<M> {
         t: f64,
         end: f64,
         h: f64,
-        result: Result<solver::StepReport, String>,
+        result: Result<&solver::StepReport, String>,
         driven: &[solver::InputPolynomial],
         inputs: &[u32],
     ) -> Outcome {

@@ -232,11 +232,12 @@ pub fn integrate<M: Model>(
     model: &mut M,
     interval: &Interval,
     ws: &mut Workspace,
-) -> Option<Result<StepReport, String>> {
+    report: &mut StepReport,
+) -> Option<Result<(), String>> {
     macro_rules! sized {
         ($($n:literal),*) => {
             match M::N_STATES {
-                $($n => run::<M, $n>(method, model, interval, ws),)*
+                $($n => run::<M, $n>(method, model, interval, ws, report),)*
                 _ => None,
             }
         };
@@ -297,7 +298,8 @@ fn run<M: Model, const N: usize>(
     model: &mut M,
     interval: &Interval,
     ws: &mut Workspace,
-) -> Option<Result<StepReport, String>> {
+    report: &mut StepReport,
+) -> Option<Result<(), String>> {
     let Interval {
         t0,
         t1,
@@ -337,18 +339,19 @@ fn run<M: Model, const N: usize>(
         driven: &driven,
         f_evals: 0,
     };
+    *report = StepReport::default();
     let result = if ros4 {
-        steps::<M, N, true>(&mut sys, &mut x, t1, rtol, &nominal, first_step, ws)
+        steps::<M, N, true>(&mut sys, &mut x, t1, rtol, &nominal, first_step, ws, report)
     } else {
-        steps::<M, N, false>(&mut sys, &mut x, t1, rtol, &nominal, first_step, ws)
+        steps::<M, N, false>(&mut sys, &mut x, t1, rtol, &nominal, first_step, ws, report)
     };
     let (model, f_evals) = (sys.model, sys.f_evals);
+    report.f_evals = f_evals;
     let outcome = match result {
-        Ok(mut report) => {
+        Ok(()) => {
             model.set_states(x.as_slice());
             set_driven_inputs(model, inputs, t1 - t0);
-            report.f_evals = f_evals;
-            Ok(report)
+            Ok(())
         }
         Err(reason) => {
             model.set_states(x_start.as_slice());
@@ -373,10 +376,10 @@ fn steps<M: Model, const N: usize, const ROS4: bool>(
     nominal: &Vector<N>,
     first_step: f64,
     ws: &mut Workspace,
-) -> Result<StepReport, String> {
+    report: &mut StepReport,
+) -> Result<(), String> {
     let t0 = sys.t0;
     let span = t1 - t0;
-    let mut report = StepReport::default();
     let mut t = t0;
     let mut h = if first_step > 0.0 && first_step.is_finite() {
         first_step
@@ -494,7 +497,7 @@ fn steps<M: Model, const N: usize, const ROS4: bool>(
             *x = x_new;
             start = None;
             if last {
-                return Ok(report);
+                return Ok(());
             }
             t += h;
             h = h_new;
@@ -715,8 +718,13 @@ impl<const N: usize> SmallLu<N> {
                     p = i;
                 }
             }
-            factors.swap(k, p);
-            rows.swap(k, p);
+            // A branch rather than a swap at a computed address: the rows' stores and the pivot's
+            // load through memory stalled the pivot's division (store forwarding across rows),
+            // and a model's pivoting repeats from step to step, so the branch is predicted.
+            if p != k {
+                factors.swap(k, p);
+                rows.swap(k, p);
+            }
             let pivot = factors[k][k];
             if pivot == 0.0 || !pivot.is_finite() {
                 return None;

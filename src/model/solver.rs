@@ -298,22 +298,41 @@ pub fn integrate_in<M: Model>(
     interval: Interval,
     ws: &mut Workspace,
 ) -> Result<StepReport, String> {
+    let mut report = StepReport::default();
+    integrate_into(method, model, interval, ws, &mut report)?;
+    Ok(report)
+}
+
+/// [`integrate_in`] with the report written into `report` (on failure its counts are those of
+/// the failed attempt): the FMU's `fmi2DoStep` reads it in place, where a report handed back
+/// through the callers' frames, 16 bytes at a time from its 8-byte fields, held up the read
+/// after the return (the PID's step, `perf annotate`; docs/benchmark-history.md).
+pub fn integrate_into<M: Model>(
+    method: Method,
+    model: &mut M,
+    interval: Interval,
+    ws: &mut Workspace,
+    report: &mut StepReport,
+) -> Result<(), String> {
     let Interval { t0, t1, rtol, .. } = interval;
     if M::N_STATES == 0 || t1 <= t0 {
         if t1 > t0 {
             set_driven_inputs(model, interval.inputs, t1 - t0);
         }
-        return Ok(StepReport::default());
+        *report = StepReport::default();
+        return Ok(());
     }
     if matches!(method, Method::Rodas4 | Method::Ros4) {
-        if let Some(result) = super::rosenbrock::integrate(method, model, &interval, ws) {
+        if let Some(result) = super::rosenbrock::integrate(method, model, &interval, ws, report) {
             return result;
         }
         let fallback = Method::Esdirk34;
         let rtol = rtol * fallback.tolerance_factor() / local_tolerance_factor::<M>(method);
-        return integrate_diffsol(fallback, model, &Interval { rtol, ..interval });
+        *report = integrate_diffsol(fallback, model, &Interval { rtol, ..interval })?;
+        return Ok(());
     }
-    integrate_diffsol(method, model, &interval)
+    *report = integrate_diffsol(method, model, &interval)?;
+    Ok(())
 }
 
 /// The scratch of [`integrate_in`].
