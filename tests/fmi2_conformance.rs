@@ -374,6 +374,22 @@ fn continuous_time_mode_accepts_only_continuous_real_inputs() {
         fmi2OK
     );
     assert_eq!(f.set("u", 0.5), fmi2OK);
+    // A call that mixes a continuous input with one it may not set, or with a value it refuses,
+    // changes nothing (only calls of finite continuous inputs alone skip the checks).
+    let (u, d) = (vr::<Settable>("u"), vr::<Settable>("d"));
+    let set_both = |vrs: [u32; 2], values: [f64; 2]| unsafe {
+        x::set_real::<Settable>(f.c, vrs.as_ptr(), 2, values.as_ptr())
+    };
+    assert_eq!(set_both([u, d], [0.25, 0.0]), fmi2Error);
+    assert_eq!(set_both([u, u], [0.25, f64::NAN]), fmi2Error);
+    assert_eq!(set_both([u, u], [0.25, f64::INFINITY]), fmi2Error);
+    assert_eq!(f.get("u"), 0.5, "a refused call changes nothing");
+    assert_eq!(
+        set_both([u, u], [0.25, 2.0]),
+        fmi2Warning,
+        "the last value, clamped"
+    );
+    assert_eq!(f.get("u"), 1.0);
     assert_eq!(f.set("d", 0.0), fmi2Error);
     let m = f.last_message();
     assert!(m.contains("only continuous Real inputs"), "{m}");

@@ -233,6 +233,9 @@ pub struct Instance<M: Model> {
     real_inputs: Vec<u32>,
     /// Per variable: its index among `real_inputs`, or `NOT_A_REAL_INPUT`.
     real_input_index: Vec<u32>,
+    /// Per variable: whether it is a continuous Real input, which `fmi2SetReal` takes in every
+    /// state it may be called in (`check_settable`), clamped to its range when finite.
+    continuous_input: Vec<bool>,
     /// The driven inputs of the current step (kept so that its capacity is reused).
     driven: Vec<solver::InputPolynomial>,
     /// The integrator's scratch (not part of the saved state).
@@ -265,6 +268,14 @@ impl<M: Model> Instance<M> {
         for (k, &vr) in real_inputs.iter().enumerate() {
             real_input_index[vr as usize] = k as u32;
         }
+        let continuous_input = vars
+            .iter()
+            .map(|v| {
+                v.kind == VariableType::Real
+                    && v.causality == Causality::Input
+                    && v.variability == Variability::Continuous
+            })
+            .collect();
         Self {
             head: Head {
                 tag: Tag::of::<M>(INSTANCE_MAGIC),
@@ -281,6 +292,7 @@ impl<M: Model> Instance<M> {
             totals: SolverTotals::default(),
             states: Vec::new(),
             real_input_index,
+            continuous_input,
             real_inputs,
             driven: Vec::new(),
             workspace: solver::Workspace::new::<M>(),
@@ -637,6 +649,9 @@ impl<M: Model> Instance<M> {
     /// `fmi2SetReal`: all values are checked first; on a refusal nothing is changed. Inputs
     /// outside their range are clamped to it (`fmi2Warning`).
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Outcome {
+        if self.only_continuous_inputs(vrs, values) {
+            return Ok(self.set_continuous_inputs(vrs, values));
+        }
         for (&vr, &value) in vrs.iter().zip(values) {
             let v = self.expect_kind("fmi2SetReal", vr, VariableType::Real)?;
             self.check_settable("fmi2SetReal", v)?;
@@ -657,6 +672,33 @@ impl<M: Model> Instance<M> {
         }
         self.changed();
         Ok(status)
+    }
+
+    /// Whether every value is finite and for a continuous Real input: a set that no check can
+    /// refuse (`check_settable` allows those inputs in every state `fmi2SetReal` may be called
+    /// in, and `admit` clamps finite values), the master's call at every communication point.
+    #[inline]
+    fn only_continuous_inputs(&self, vrs: &[u32], values: &[f64]) -> bool {
+        vrs.iter().zip(values).all(|(&vr, &value)| {
+            value.is_finite() && self.continuous_input.get(vr as usize) == Some(&true)
+        })
+    }
+
+    /// [`Self::set_real`] of values that [`Self::only_continuous_inputs`] admitted: what the
+    /// general path does for them, without its checks.
+    #[inline]
+    fn set_continuous_inputs(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status {
+        let mut status = fmi2Status::fmi2OK;
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let stored = self.vars[vr as usize].clamp(value);
+            let original = (stored != value).then_some(value);
+            status = status.max(self.note_clamp("fmi2SetReal", vr, stored, original));
+            self.data.model.set_real(vr, stored);
+            self.data.model.on_set(vr);
+            self.rate_from_this_point(vr);
+        }
+        self.changed();
+        status
     }
 
     /// A Real input given a value takes, as its rate (what `fmi2GetRealOutputDerivatives` uses),
