@@ -276,6 +276,7 @@ struct Factors {
 }
 
 /// Intermediate values of one evaluation.
+#[derive(Clone, Copy)]
 struct Eval {
     v: f64,
     y: f64,
@@ -370,7 +371,35 @@ impl PidController {
     /// its columns x_i, x_d, u_s, u_m, u_ff.
     fn jacobian_rows(&self, jac: &mut Jacobian, outputs: bool) {
         let f = self.factors();
-        let ev = self.eval(&f);
+        self.jacobian_rows_at(&f, &self.eval(&f), jac, outputs);
+    }
+
+    /// The state derivatives with the factors `f`; `eval` gives the evaluation (taken only with
+    /// an integrator, whose windup term needs it).
+    #[inline(always)]
+    fn derivatives_at(&self, f: &Factors, eval: impl FnOnce() -> Eval, dx: &mut [f64]) {
+        dx[0] = if f.with_i {
+            let ev = eval();
+            // The windup term vanishes unless the output is limited.
+            let windup = if ev.saturated {
+                (ev.y - ev.v) * (1.0 / (self.k * self.ni))
+            } else {
+                0.0
+            };
+            ((self.u_s - self.u_m) + windup) * (1.0 / self.ti)
+        } else {
+            0.0
+        };
+        dx[1] = if f.with_d {
+            self.e_d() * f.inverse_t_f
+        } else {
+            0.0
+        };
+    }
+
+    /// [`Self::jacobian_rows`] from the evaluation `ev` with the factors `f`.
+    #[inline(always)]
+    fn jacobian_rows_at(&self, f: &Factors, ev: &Eval, jac: &mut Jacobian, outputs: bool) {
         let i = if f.with_i { 1.0 } else { 0.0 };
         let d = if f.with_d { 1.0 } else { 0.0 };
         let inverse_t_f = f.inverse_t_f;
@@ -516,27 +545,25 @@ impl Model for PidController {
 
     fn derivatives(&self, _time: f64, dx: &mut [f64]) {
         let f = self.factors();
-        dx[0] = if f.with_i {
-            let ev = self.eval(&f);
-            // The windup term vanishes unless the output is limited.
-            let windup = if ev.saturated {
-                (ev.y - ev.v) * (1.0 / (self.k * self.ni))
-            } else {
-                0.0
-            };
-            ((self.u_s - self.u_m) + windup) * (1.0 / self.ti)
-        } else {
-            0.0
-        };
-        dx[1] = if f.with_d {
-            self.e_d() * f.inverse_t_f
-        } else {
-            0.0
-        };
+        self.derivatives_at(&f, || self.eval(&f), dx);
     }
 
     fn state_jacobian(&self, _time: f64, jac: &mut Jacobian) -> bool {
         self.jacobian_rows(jac, false);
+        true
+    }
+
+    // One set of factors and one evaluation for both, at the start of every internal step.
+    fn derivatives_and_state_jacobian(
+        &self,
+        _time: f64,
+        dx: &mut [f64],
+        jac: &mut Jacobian,
+    ) -> bool {
+        let f = self.factors();
+        let ev = self.eval(&f);
+        self.derivatives_at(&f, || ev, dx);
+        self.jacobian_rows_at(&f, &ev, jac, false);
         true
     }
 
