@@ -226,6 +226,20 @@ fn inputs_outside_their_range_are_clamped_with_one_warning_per_excursion() {
     assert_eq!(f.step(0.0, 1e-3), fmi2OK, "the run goes on");
     // NaN stays refused, and so do parameters outside their range.
     assert_eq!(f.set("u", f64::NAN), fmi2Error);
+    // An input set together with a parameter takes the general path: clamped the same way.
+    let h = Fmu::<Cyl>::new("init", true);
+    assert_eq!(h.setup(0.0, None), fmi2OK);
+    assert_eq!(unsafe { x::enter_initialization_mode::<Cyl>(h.c) }, fmi2OK);
+    h.messages();
+    let (vrs, values) = ([vr::<Cyl>("u"), vr::<Cyl>("beta_L")], [1.5, 1.5e9]);
+    assert_eq!(
+        unsafe { x::set_real::<Cyl>(h.c, vrs.as_ptr(), 2, values.as_ptr()) },
+        fmi2Warning
+    );
+    let m = h.messages();
+    assert_eq!(m.len(), 1, "{m:?}");
+    assert!(m[0].message.contains("u = 1.5") && m[0].message.contains("clamped to 1"));
+    assert_eq!((h.get("u"), h.get("beta_L")), (1.0, 1.5e9));
     let g = Fmu::<Cyl>::new("p", true);
     assert_eq!(g.set("beta_L", 0.0), fmi2Error);
 }

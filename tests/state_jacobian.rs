@@ -87,6 +87,12 @@ fn pid_state_jacobian_is_the_state_rows_of_its_jacobian() {
                 &m,
                 &format!("PID type {kind}, yMax {y_max}, error {error}"),
             );
+            // With feed-forward (its gain enters the output's row and the tracking term).
+            (m.with_feed_forward, m.k_ff, m.u_ff) = (true, 0.7, 0.3);
+            assert_state_block_matches(
+                &m,
+                &format!("PID type {kind}, yMax {y_max}, error {error}, feed-forward"),
+            );
         }
     }
 }

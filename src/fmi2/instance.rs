@@ -690,6 +690,14 @@ impl<M: Model> Instance<M> {
     fn set_continuous_inputs(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status {
         let mut status = fmi2Status::fmi2OK;
         for (&vr, &value) in vrs.iter().zip(values) {
+            debug_assert!(
+                self.check_settable("fmi2SetReal", &self.vars[vr as usize])
+                    .is_ok()
+                    && self
+                        .admit("fmi2SetReal", &self.vars[vr as usize], value)
+                        .is_ok(),
+                "fmi2SetReal's checks refuse what its fast path admits"
+            );
             let stored = self.vars[vr as usize].clamp(value);
             let original = (stored != value).then_some(value);
             status = status.max(self.note_clamp("fmi2SetReal", vr, stored, original));

@@ -220,13 +220,14 @@ impl Workspace {
 
 /// Integrates the model over `interval` with `method`, [`Method::Rodas4`] or [`Method::Ros4`]
 /// (the interval's `first_step` 0: 1 % of the interval; its `inputs` clamped to their ranges at
-/// every stage); the report's `last_step` is the step the controller proposed after the
-/// interval's first internal step (the next interval's first step takes a like kick of its new
-/// inputs).
+/// every stage), writing what it did into `report`, whose `last_step` is the step the controller
+/// proposed after the interval's first internal step (the next interval's first step takes a
+/// like kick of its new inputs).
 ///
-/// Returns `None`, with the model untouched, when the fast path does not apply: a diffsol
-/// `method`, more than [`MAX_STATES`] states, or no analytic Jacobian. On error the states are
-/// put back and each driven input is set to its polynomial's start value.
+/// Returns `None`, with the model and `report` untouched, when the fast path does not apply: a
+/// diffsol `method`, more than [`MAX_STATES`] states, or no analytic Jacobian. On error the states
+/// are put back, each driven input is set to its polynomial's start value and `report` holds the
+/// counts of the failed attempt.
 pub fn integrate<M: Model>(
     method: Method,
     model: &mut M,

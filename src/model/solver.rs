@@ -303,10 +303,11 @@ pub fn integrate_in<M: Model>(
     Ok(report)
 }
 
-/// [`integrate_in`] with the report written into `report` (on failure its counts are those of
-/// the failed attempt): the FMU's `fmi2DoStep` reads it in place, where a report handed back
-/// through the callers' frames, 16 bytes at a time from its 8-byte fields, held up the read
-/// after the return (the PID's step, `perf annotate`; docs/benchmark-history.md).
+/// [`integrate_in`] with the report written into `report` on success (on failure it is
+/// unspecified: the fast path leaves the counts of the failed attempt, diffsol the report as it
+/// was). The FMU's `fmi2DoStep` reads it in place, where a report handed back through the
+/// callers' frames, 16 bytes at a time from its 8-byte fields, held up the read after the
+/// return (the PID's step, `perf annotate`; docs/benchmark-history.md, "After ec6fb9c").
 pub fn integrate_into<M: Model>(
     method: Method,
     model: &mut M,
